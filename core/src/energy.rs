@@ -1,0 +1,129 @@
+//! Energy counters (MODEL.md §6), in J (SI). Divide by V0 and 1e3 for the paper's kJ/m³.
+
+use crate::compensated::Compensated;
+use crate::real::Real;
+
+/// Energies over a window, each in J.
+///
+/// Signs: all are ≥ 0 in normal operation except `e_c` and `w_mech`, which are net flows.
+/// Balance (exact for the continuous model, to rounding for the discrete one):
+/// `delta_e() == e_c − d_diode − d_rs − d_ri`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Energies<T> {
+    /// Energy from the battery, E_in = ∫ i_D φo dt.
+    pub e_in: T,
+    /// Energy into the load, E_out = ∫ v_N²/Rext dt.
+    pub e_out: T,
+    /// Energy the membrane delivers to the circuit, E_C = −∫ φC dQ/dt dt.
+    pub e_c: T,
+    /// Diode dissipation, D_D = ∫ i_D φD dt.
+    pub d_diode: T,
+    /// Electrode resistance dissipation, D_Rs = ∫ i_Rs² Rs dt.
+    pub d_rs: T,
+    /// Leakage dissipation, D_Ri = ∫ φC²/Ri dt.
+    pub d_ri: T,
+    /// Viscous dissipation, D_v = V0 ∫ Σ −∂W/∂λv λ̇v dt.
+    pub d_viscous: T,
+    /// Mechanical work done on the membrane, W_mech = m V0 ∫ S1 λ̇ dt (m = 2 equibiaxial, 1 uniaxial).
+    pub w_mech: T,
+}
+
+impl<T: Real> Energies<T> {
+    /// Net electrical energy harvested, ΔE = E_out − E_in, in J.
+    #[inline]
+    pub fn delta_e(&self) -> T {
+        self.e_out - self.e_in
+    }
+
+    /// Efficiency η = ΔE / (E_in + W_mech) (paper eq. efficiency), a fraction; 0 when the
+    /// denominator is 0.
+    #[inline]
+    pub fn eta(&self) -> T {
+        let invested = self.e_in + self.w_mech;
+        if invested != T::ZERO {
+            self.delta_e() / invested
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// The residual of the circuit balance, ΔE − (E_C − D_D − D_Rs − D_Ri), in J.
+    #[inline]
+    pub fn circuit_imbalance(&self) -> T {
+        self.delta_e() - (self.e_c - self.d_diode - self.d_rs - self.d_ri)
+    }
+
+    /// Every field scaled by `factor` (e.g. 1e-3/V0 for kJ/m³).
+    pub fn scaled(&self, factor: T) -> Self {
+        Energies {
+            e_in: self.e_in * factor,
+            e_out: self.e_out * factor,
+            e_c: self.e_c * factor,
+            d_diode: self.d_diode * factor,
+            d_rs: self.d_rs * factor,
+            d_ri: self.d_ri * factor,
+            d_viscous: self.d_viscous * factor,
+            w_mech: self.w_mech * factor,
+        }
+    }
+}
+
+/// Compensated accumulators for each field of [`Energies`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnergyAccumulator<T> {
+    e_in: Compensated<T>,
+    e_out: Compensated<T>,
+    e_c: Compensated<T>,
+    d_diode: Compensated<T>,
+    d_rs: Compensated<T>,
+    d_ri: Compensated<T>,
+    d_viscous: Compensated<T>,
+    w_mech: Compensated<T>,
+}
+
+impl<T: Real> EnergyAccumulator<T> {
+    /// All zero.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds one step's increments.
+    #[inline]
+    pub fn add(&mut self, d: &Energies<T>) {
+        self.e_in.add(d.e_in);
+        self.e_out.add(d.e_out);
+        self.e_c.add(d.e_c);
+        self.d_diode.add(d.d_diode);
+        self.d_rs.add(d.d_rs);
+        self.d_ri.add(d.d_ri);
+        self.d_viscous.add(d.d_viscous);
+        self.w_mech.add(d.w_mech);
+    }
+
+    /// Adds another accumulator.
+    #[inline]
+    pub fn merge(&mut self, o: &Self) {
+        self.e_in.merge(&o.e_in);
+        self.e_out.merge(&o.e_out);
+        self.e_c.merge(&o.e_c);
+        self.d_diode.merge(&o.d_diode);
+        self.d_rs.merge(&o.d_rs);
+        self.d_ri.merge(&o.d_ri);
+        self.d_viscous.merge(&o.d_viscous);
+        self.w_mech.merge(&o.w_mech);
+    }
+
+    /// The totals.
+    pub fn value(&self) -> Energies<T> {
+        Energies {
+            e_in: self.e_in.value(),
+            e_out: self.e_out.value(),
+            e_c: self.e_c.value(),
+            d_diode: self.d_diode.value(),
+            d_rs: self.d_rs.value(),
+            d_ri: self.d_ri.value(),
+            d_viscous: self.d_viscous.value(),
+            w_mech: self.w_mech.value(),
+        }
+    }
+}

@@ -1,0 +1,81 @@
+//! # deg-core: a dielectric elastomer generator in its harvesting circuit, one step at a time
+//!
+//! A `no_std`, allocation-free, panic-free model of the soft DEG of Bortot, Denzer, Menzel and
+//! Gei (IJSS 2016), as specified in the repository's `MODEL.md`: a VHB-4910 membrane
+//! (neo-Hookean + N Maxwell branches, constant or electrostrictive permittivity, equibiaxial or
+//! uniaxial stretch) primed by a battery through a Shockley diode, with electrode resistance
+//! Rs, leakage Ri and a load Rext.
+//!
+//! ## The equations (SI units)
+//! - Capacitance (MODEL.md §3): C = ε0 ε_r(I1) L0²/H0 · λ1λ2/λ3 (λ⁴ equibiaxial, λ uniaxial).
+//! - Circuit (§4): dQ/dt = (v_N − Q/C)/Rs − Q/(C Ri); KCL at the node
+//!   Is(e^(φD/(n vT)) − 1) = (v_N − Q/C)/Rs + v_N/Rext, φD = φo − v_N.
+//! - Stress (§5), equibiaxial: S = μ(λ − λ⁻⁵) + Σ βμ(λ/λv² − λv⁴/λ⁵) − ε φC²/H0² λ³;
+//!   uniaxial: S1 = μ(λ − λ⁻²) + Σ βμ(λ/λv² − λv/λ²) − ε φC²/H0².
+//! - Viscous flow (§5): λ̇v = (βμΓ̇/12)(λ²/λv − λv⁵/λ⁴) equibiaxial, (βμΓ̇/6)(λ²/λv − λv²/λ)
+//!   uniaxial; τ = 2/(βμΓ̇) ≈ 45 s.
+//! - Energies (§6): E_in, E_out, E_C, D_D, D_Rs, D_Ri, D_v, W_mech; η = ΔE/(E_in + W_mech).
+//!
+//! [`Generator`] documents the discrete scheme (BDF2 charge, linearly implicit trapezoidal
+//! viscous update, bracketed Newton diode solve on a [tabulated exponential](exp_table),
+//! trapezoidal energy quadrature that closes the circuit balance to rounding).
+//!
+//! ## In a control loop
+//! ```
+//! use deg_core::{Generator, InitialState, Params, PaperDrive, Flags};
+//!
+//! // The paper's VE model (1 Maxwell branch), f32 as on a Cortex-M4F, 8 cycle summaries kept.
+//! let params = Params::<f32, 1>::paper_ve();
+//! let mut drive = PaperDrive::<f32>::paper(1000); // λ = 3 − 0.5 cos 2πt, 1 kV ramp, dt = 1 ms
+//! let mut deg: Generator<f32, 1, 8> =
+//!     Generator::new(params, InitialState::relaxed(drive.initial_stretch())).expect("valid");
+//! for _ in 0..5_000 {
+//!     let input = drive.next_input(); // in firmware: the measured stretch and battery voltage
+//!     let out = deg.step(input);
+//!     if out.flags.contains(Flags::WRINKLING) { /* e.g. reduce the stroke */ }
+//!     if out.flags.contains(Flags::CYCLE_CLOSED) {
+//!         let cycle = deg.cycles().last().expect("just closed");
+//!         let _eta = cycle.eta(); // efficiency of the cycle, a fraction
+//!     }
+//! }
+//! assert_eq!(deg.cycles().completed(), 4); // the first minimum (t = 0) opens the first cycle
+//! let e = deg.take_window(); // energies since start, J; per-volume: / deg.volume_m3()
+//! assert!(e.e_out > 0.0 && e.circuit_imbalance().abs() < 1e-6 * e.e_out);
+//! ```
+//!
+//! ## Numbers
+//! Generic over [`Real`] (`f32`, `f64`); transcendentals from `libm`, so that host and MCU give
+//! identical bits. The `micromath` feature swaps the f32 `atan` and `ln` for micromath's faster
+//! approximations; see the README for its measured effect.
+#![no_std]
+#![deny(missing_docs)]
+#![forbid(unsafe_code)]
+
+pub mod circuit;
+pub mod compensated;
+pub mod cycle;
+pub mod diode;
+pub mod energy;
+mod error;
+pub mod exp_table;
+pub mod generator;
+pub mod loading;
+pub mod material;
+pub mod output;
+pub mod params;
+pub mod permittivity;
+pub mod real;
+pub mod source;
+
+pub use circuit::{Circuit, Diode, DiodeLaw};
+pub use cycle::{CycleSummary, CycleTracker};
+pub use energy::Energies;
+pub use error::ParamError;
+pub use generator::{Generator, InitialState};
+pub use loading::{Kinematics, Loading};
+pub use material::{Branch, Material};
+pub use output::{Flags, StepInput, StepOutput, HASH_SEED};
+pub use params::{Geometry, Options, Params, StressForm};
+pub use permittivity::{Permittivity, VACUUM_PERMITTIVITY};
+pub use real::Real;
+pub use source::{BatteryRamp, CosineStretch, PaperDrive};

@@ -1,0 +1,76 @@
+//! The film's mechanical parameters: a neo-Hookean equilibrium part and N Maxwell branches
+//! (eq. WFE0, MODEL.md §5). N = 0 is the hyperelastic model HYP.
+
+use crate::error::{non_negative, positive, ParamError};
+use crate::real::Real;
+
+/// One Maxwell branch: stiffness βμ and viscosity parameter Γ̇ of eq. (EvolutionLawII).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Branch<T> {
+    /// β, the branch's stiffness relative to μ (dimensionless, ≥ 0; paper 1.46846).
+    pub beta: T,
+    /// Γ̇ in 1/(s·Pa) (> 0; paper 1.10174e-6, i.e. 1.10174 1/(s·MPa)).
+    pub gamma_dot_per_pa_s: T,
+}
+
+impl<T: Real> Branch<T> {
+    /// Small-strain relaxation time τ = 2/(β μ Γ̇) in s (MODEL.md §5; ≈ 45 s for the paper).
+    pub fn relaxation_time_s(&self, shear_modulus_pa: T) -> T {
+        T::from_f64(2.0) / (self.beta * shear_modulus_pa * self.gamma_dot_per_pa_s)
+    }
+}
+
+/// Neo-Hookean shear modulus and Maxwell branches.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material<T, const N: usize> {
+    /// μ in Pa (> 0; paper 0.02746 MPa).
+    pub shear_modulus_pa: T,
+    /// The Maxwell branches.
+    pub branches: [Branch<T>; N],
+}
+
+/// The paper's shear modulus μ = 0.02746 MPa, in Pa.
+pub const PAPER_SHEAR_MODULUS_PA: f64 = 0.02746e6;
+/// The paper's β.
+pub const PAPER_BETA: f64 = 1.46846;
+/// The paper's Γ̇ = 1.10174 1/(s·MPa), in 1/(s·Pa).
+pub const PAPER_GAMMA_DOT_PER_PA_S: f64 = 1.10174e-6;
+
+impl<T: Real> Material<T, 0> {
+    /// Hyperelastic VHB-4910 (model HYP): μ = 0.02746 MPa, no branches.
+    pub fn paper_hyperelastic() -> Self {
+        Material {
+            shear_modulus_pa: T::from_f64(PAPER_SHEAR_MODULUS_PA),
+            branches: [],
+        }
+    }
+}
+
+impl<T: Real> Material<T, 1> {
+    /// Viscoelastic VHB-4910 (models VC, VE): μ = 0.02746 MPa, β = 1.46846,
+    /// Γ̇ = 1.10174 1/(s·MPa) (paper Table MechPar).
+    pub fn paper_viscoelastic() -> Self {
+        Material {
+            shear_modulus_pa: T::from_f64(PAPER_SHEAR_MODULUS_PA),
+            branches: [Branch {
+                beta: T::from_f64(PAPER_BETA),
+                gamma_dot_per_pa_s: T::from_f64(PAPER_GAMMA_DOT_PER_PA_S),
+            }],
+        }
+    }
+}
+
+impl<T: Real, const N: usize> Material<T, N> {
+    /// Rejects μ ≤ 0, β < 0, Γ̇ ≤ 0 and non-finite values.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        positive("material.shear_modulus_pa", self.shear_modulus_pa)?;
+        for b in &self.branches {
+            non_negative("material.branches[].beta", b.beta)?;
+            positive(
+                "material.branches[].gamma_dot_per_pa_s",
+                b.gamma_dot_per_pa_s,
+            )?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,143 @@
+//! What one step takes and what it returns.
+
+use crate::real::Real;
+
+/// One control period's input.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepInput<T> {
+    /// In-plane stretch λ at the end of the step (dimensionless, > 0).
+    pub stretch: T,
+    /// Battery voltage φo at the end of the step, V.
+    pub battery_v: T,
+    /// Step length, s (> 0).
+    pub dt_s: T,
+}
+
+/// Status bits of a step. Combine with `|`, test with [`Flags::contains`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Flags(pub u16);
+
+impl Flags {
+    /// No flag.
+    pub const NONE: Flags = Flags(0);
+    /// The diode is forward biased (φD > 0).
+    pub const CONDUCTING: Flags = Flags(1 << 0);
+    /// |true field| above the threshold (default 20 MV/m): the ohmic leakage model stops holding.
+    pub const FIELD_HIGH: Flags = Flags(1 << 1);
+    /// An in-plane nominal stress is negative: the membrane would wrinkle.
+    pub const WRINKLING: Flags = Flags(1 << 2);
+    /// An input was outside its limits and was clamped to them.
+    pub const INPUT_SATURATED: Flags = Flags(1 << 3);
+    /// An input was NaN or ±∞, or dt ≤ 0: the previous value was held (for dt: nothing moved).
+    pub const INPUT_INVALID: Flags = Flags(1 << 4);
+    /// The diode iteration hit its bound before reaching its tolerance (the best iterate is used).
+    pub const DIODE_NOT_CONVERGED: Flags = Flags(1 << 5);
+    /// A viscous stretch would have changed by more than a factor 2 in one step and was limited.
+    pub const VISCOUS_SATURATED: Flags = Flags(1 << 6);
+    /// This step closed a cycle (a new summary is in the history).
+    pub const CYCLE_CLOSED: Flags = Flags(1 << 7);
+
+    /// `true` if every bit of `other` is set.
+    #[inline]
+    pub fn contains(self, other: Flags) -> bool {
+        self.0 & other.0 == other.0
+    }
+}
+
+impl core::ops::BitOr for Flags {
+    type Output = Flags;
+    #[inline]
+    fn bitor(self, rhs: Flags) -> Flags {
+        Flags(self.0 | rhs.0)
+    }
+}
+
+impl core::ops::BitOrAssign for Flags {
+    #[inline]
+    fn bitor_assign(&mut self, rhs: Flags) {
+        self.0 |= rhs.0;
+    }
+}
+
+/// The state of the generator at the end of a step. SI units throughout.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepOutput<T, const N: usize> {
+    /// Time since the model started, s.
+    pub time_s: T,
+    /// Stretch λ used (after saturation).
+    pub stretch: T,
+    /// Battery voltage φo used, V.
+    pub battery_v: T,
+    /// Membrane voltage φC = Q/C, V.
+    pub phi_c_v: T,
+    /// Node voltage v_N (= load voltage), V.
+    pub node_v: T,
+    /// Diode voltage φD = φo − v_N, V.
+    pub phi_d_v: T,
+    /// Charge on the membrane Q, C.
+    pub charge_c: T,
+    /// Capacitance C(λ), F.
+    pub capacitance_f: T,
+    /// Diode (= battery) current i_D, A.
+    pub i_diode_a: T,
+    /// Current through Rs into the membrane, A.
+    pub i_rs_a: T,
+    /// Load current v_N/Rext, A.
+    pub i_load_a: T,
+    /// Leakage current φC/Ri, A.
+    pub i_ri_a: T,
+    /// In-plane nominal stress S1, Pa (total, electrical part included).
+    pub stress_1_pa: T,
+    /// Second in-plane nominal stress S2, Pa (= S1 equibiaxial; lateral traction uniaxial).
+    pub stress_2_pa: T,
+    /// Viscous stretch λv of each Maxwell branch.
+    pub viscous_stretch: [T; N],
+    /// True electric field in the film φC/(H0 λ3), V/m.
+    pub field_v_per_m: T,
+    /// Status bits.
+    pub flags: Flags,
+    /// Newton iterations of the diode solve.
+    pub diode_iterations: u8,
+    /// Relative residual of the diode solve.
+    pub diode_residual: T,
+}
+
+impl<T: Real, const N: usize> StepOutput<T, N> {
+    /// Folds every field's bits into a 64-bit FNV-1a hash (for bit-identity checks).
+    pub fn hash_into(&self, mut h: u64) -> u64 {
+        let mut mix = |bits: u64| {
+            for byte in bits.to_le_bytes() {
+                h ^= byte as u64;
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        };
+        for v in [
+            self.time_s,
+            self.stretch,
+            self.battery_v,
+            self.phi_c_v,
+            self.node_v,
+            self.phi_d_v,
+            self.charge_c,
+            self.capacitance_f,
+            self.i_diode_a,
+            self.i_rs_a,
+            self.i_load_a,
+            self.i_ri_a,
+            self.stress_1_pa,
+            self.stress_2_pa,
+            self.field_v_per_m,
+            self.diode_residual,
+        ] {
+            mix(v.to_bits_u64());
+        }
+        for v in self.viscous_stretch {
+            mix(v.to_bits_u64());
+        }
+        mix(self.flags.0 as u64 | (self.diode_iterations as u64) << 16);
+        h
+    }
+}
+
+/// The FNV-1a offset basis, the starting value for [`StepOutput::hash_into`].
+pub const HASH_SEED: u64 = 0xcbf2_9ce4_8422_2325;

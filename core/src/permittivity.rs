@@ -1,0 +1,119 @@
+//! Relative permittivity of the film: constant, or electrostrictive ε_r(I1) (MODEL.md §3).
+
+use crate::error::{positive, ParamError};
+use crate::real::Real;
+
+/// Vacuum permittivity in F/m, the paper's value (MODEL.md §1: the tables depend on it).
+pub const VACUUM_PERMITTIVITY: f64 = 8.854e-12;
+
+/// The film's relative permittivity ε_r.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Permittivity<T> {
+    /// ε_r independent of the deformation (models HYP and VC; the paper uses 6.4).
+    Constant {
+        /// ε_r, dimensionless, > 0.
+        relative: T,
+    },
+    /// Electrostriction, eq. (varPermittivity): ε_r(I1) = A / (α0 + α1·atan(α2 + α3 (I1 − 3))).
+    Electrostrictive {
+        /// A, dimensionless, > 0.
+        a: T,
+        /// α0..α3, dimensionless; α0 > |α1|·π/2 keeps the denominator positive for every I1.
+        alpha: [T; 4],
+    },
+}
+
+impl<T: Real> Permittivity<T> {
+    /// ε_r = 6.4, the paper's HYP and VC value.
+    pub fn paper_constant() -> Self {
+        Permittivity::Constant {
+            relative: T::from_f64(6.4),
+        }
+    }
+
+    /// The fit to the permittivity measured at 1e-3 Hz (MODEL.md §3; used for all VE results).
+    pub fn paper_quasi_static() -> Self {
+        Permittivity::Electrostrictive {
+            a: T::from_f64(4.67636),
+            alpha: [
+                T::from_f64(0.85362),
+                T::from_f64(-0.18891),
+                T::from_f64(0.62074),
+                T::from_f64(-0.07079),
+            ],
+        }
+    }
+
+    /// The fit to the permittivity measured at 200 kHz (MODEL.md §3).
+    pub fn paper_200khz() -> Self {
+        Permittivity::Electrostrictive {
+            a: T::from_f64(0.88568),
+            alpha: [
+                T::from_f64(0.37447),
+                T::from_f64(-0.16267),
+                T::from_f64(1.20897),
+                T::from_f64(-0.12075),
+            ],
+        }
+    }
+
+    /// Rejects non-finite or non-positive values, and an electrostrictive law whose
+    /// denominator can reach zero (α0 ≤ |α1|·π/2).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        match *self {
+            Permittivity::Constant { relative } => {
+                positive("permittivity.relative", relative)?;
+            }
+            Permittivity::Electrostrictive { a, alpha } => {
+                positive("permittivity.a", a)?;
+                let names = [
+                    "permittivity.alpha[0]",
+                    "permittivity.alpha[1]",
+                    "permittivity.alpha[2]",
+                    "permittivity.alpha[3]",
+                ];
+                for (value, name) in alpha.iter().zip(names) {
+                    if !value.is_finite() {
+                        return Err(ParamError {
+                            field: name,
+                            value: value.to_f64(),
+                            expected: "finite",
+                        });
+                    }
+                }
+                let [a0, a1, _, _] = alpha;
+                if a0.to_f64() <= a1.abs().to_f64() * core::f64::consts::FRAC_PI_2 {
+                    return Err(ParamError {
+                        field: "permittivity.alpha[0]",
+                        value: a0.to_f64(),
+                        expected: "alpha[0] > |alpha[1]|*pi/2 (a denominator that never vanishes)",
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `true` when ε_r depends on the deformation.
+    #[inline]
+    pub fn is_electrostrictive(&self) -> bool {
+        matches!(self, Permittivity::Electrostrictive { .. })
+    }
+
+    /// ε_r(I1) and dε_r/dI1 (dimensionless).
+    #[inline]
+    pub fn relative_with_derivative(&self, i1: T) -> (T, T) {
+        match *self {
+            Permittivity::Constant { relative } => (relative, T::ZERO),
+            Permittivity::Electrostrictive { a, alpha } => {
+                let [a0, a1, a2, a3] = alpha;
+                let u = a2 + a3 * (i1 - T::from_f64(3.0));
+                let den = a0 + a1 * u.atan();
+                let eps_r = a / den;
+                // d/dI1 [A/den] = −A α1 α3 / ((1 + u²) den²)
+                let deriv = -eps_r * a1 * a3 / ((T::ONE + u * u) * den);
+                (eps_r, deriv)
+            }
+        }
+    }
+}
