@@ -1,4 +1,14 @@
-//! deg-host: the host side of deg (reference solver, scenarios, replay, comparison, plots).
+//! # deg-host: the host side of deg
 //!
-//! A stub until the host issue lands; it re-exports the core so that tools can depend on it.
+//! Reference solver, scenarios, trace replay, core-versus-reference comparison, sweeps and
+//! plots, and the `deg` command. Data flows one way: excitation ([`signal`]) → engine (the core
+//! or the reference) → samples and energies ([`record`]) → tools.
+
+pub mod error;
+pub mod model;
+pub mod record;
+pub mod signal;
+
 pub use deg_core as core;
+pub use error::HostError;
+pub use model::{ModelSpec, PaperModel};
