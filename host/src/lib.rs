@@ -7,6 +7,7 @@
 pub mod error;
 pub mod model;
 pub mod record;
+pub mod reference;
 pub mod signal;
 
 pub use deg_core as core;
