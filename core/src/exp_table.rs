@@ -8,9 +8,10 @@
 //! q(s) = (e^(s h) − 1)/(e^h − 1) ≈ c1 s + c2 s² + c3 s³  (Taylor, truncated),
 //!
 //! so each piece interpolates between exact table nodes with a monotone weight q ∈ [0, 1].
-//! Monotone in floating point, not only in exact arithmetic: the piece index ⌊fl(x/h)⌋ and the
-//! weight are non-decreasing in x, q is clamped to [0, 1] and T_(j+1) − T_j is exact (Sterbenz),
-//! so a piece's largest value never exceeds the next piece's smallest.
+//! Monotone in floating point, not only in exact arithmetic: the piece index (chosen by the sign
+//! of the accurate remainder) and the weight are non-decreasing in x, q is clamped to [0, 1] and
+//! T_(j+1) − T_j is exact (Sterbenz), so a piece's largest value, T_(j+1), never exceeds the next
+//! piece's smallest. Tested at ulp resolution around every node.
 //! The range reduction uses a two-part h (Cody–Waite), so the error does not grow with |x|.
 //!
 //! Error against a correctly rounded e^x (truncation h⁴/24 ≈ 5.7e-10 plus rounding):
@@ -149,10 +150,22 @@ pub fn exp<T: Real>(x: T) -> T {
 #[inline]
 fn exp_in_range<T: Real>(x: T) -> T {
     let (h_hi, h_lo) = T::ln2_64_split();
-    let n = (x * T::from_f64(INV_H)).floor_i32();
-    let nf = T::from_i32(n);
-    // Cody–Waite: x − n h_hi is exact, so r keeps full relative accuracy.
-    let r = (x - nf * h_hi) - nf * h_lo;
+    // Cody–Waite: x − n h_hi is exact, so r keeps full accuracy whatever |x|.
+    let reduce = |n: i32| {
+        let nf = T::from_i32(n);
+        (x - nf * h_hi) - nf * h_lo
+    };
+    // fl(x/h) can round across an integer for large |x| (by up to 2.4e-4 in f32 at |x| = 80);
+    // classify by the accurate remainder instead, so that s ∈ [0, 1] without clamping error.
+    let mut n = (x * T::from_f64(INV_H)).floor_i32();
+    let mut r = reduce(n);
+    if r < T::ZERO {
+        n -= 1;
+        r = reduce(n);
+    } else if r >= h_hi + h_lo {
+        n += 1;
+        r = reduce(n);
+    }
     let s = (r * T::from_f64(INV_H)).clamp_to(T::ZERO, T::ONE);
     let q = (s * (T::from_f64(C1) + s * (T::from_f64(C2) + s * T::from_f64(C3)))).min(T::ONE);
     let j = (n & 63) as usize;

@@ -92,7 +92,10 @@ impl Loading {
     /// equibiaxial μ(λ − λ⁻⁵), uniaxial μ(λ − λ⁻²) (eqs. EquibiStress, UniStressII).
     #[inline]
     pub fn equilibrium_stress<T: Real>(self, mu: T, k: &Kinematics<T>) -> T {
-        mu * (k.stretch - k.inv_pow * k.inv_stretch)
+        match self {
+            Loading::Equibiaxial => mu * (k.stretch - k.inv_pow * k.inv_stretch),
+            Loading::Uniaxial => mu * (k.stretch - k.inv_pow),
+        }
     }
 
     /// Nominal stress of one Maxwell branch in Pa, `beta_mu` = βμ in Pa, `lv` = λv:
