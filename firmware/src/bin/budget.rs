@@ -1,0 +1,226 @@
+//! Instruction and stack budgets of `Generator::step` in f32, for the paper's models HYP, VC
+//! and VE on the paper's case (equibiaxial, λ = 3 − 0.5 cos 2πt, 1 kV ramp, dt = 1 ms), every
+//! step of 201 s. Run under QEMU with `-icount shift=7` (see the crate docs); without it the
+//! calibration line says `exact=false` and the image exits with status 1.
+//!
+//! What is counted: a call of `step` through a non-inlined function, from the call to the
+//! return with the output written, i.e. what one control period costs a caller. The stack is
+//! the deepest point below the caller's stack pointer that any step reached (painted stack).
+//!
+//! Output, one `key=value` record a line:
+//! - `calibration empty_region=… nop100_ticks=… nop100=… exact=…`
+//! - `model=VE steps=… instructions_total=… instructions_avg=… instructions_max=… max_at_step=…
+//!   max_diode_iterations=… diode_iterations_total=… stack_bytes=… flags_seen=…`
+//! - `model=VE diode_iterations=k steps=… instructions_total=… instructions_max=…`: the same
+//!   steps grouped by their Newton iteration count, which gives the cost of one iteration;
+//! - `piece=… instructions=…`: single calls of the pieces a step is made of (call included),
+//!   to see where the time goes.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::hprintln;
+use deg_core::{
+    diode, exp_table, Flags, Generator, InitialState, Loading, PaperDrive, Params, Permittivity,
+    Real, StepInput, StepOutput,
+};
+use deg_firmware::{exit, InstructionCounter, StackMark, FAIL, PASS};
+use panic_semihosting as _;
+
+const STEPS_PER_CYCLE: u32 = 1000;
+/// 201 s, as the paper's case.
+const STEPS: u32 = 201_000;
+/// Bytes of stack painted below the measuring loop (far more than a step needs).
+const PAINT_DEPTH: usize = 4096;
+/// Cycle summaries kept (as in the `paper` image).
+const HISTORY: usize = 4;
+/// Bins of the per-iteration breakdown (the diode solve stops at 24 iterations).
+const BINS: usize = diode::MAX_ITERATIONS as usize + 1;
+
+#[entry]
+fn main() -> ! {
+    let core = cortex_m::Peripherals::take().expect("first take");
+    let counter = InstructionCounter::new(core.SYST);
+    hprintln!(
+        "calibration empty_region={} nop100_ticks={} nop100={} exact={}",
+        counter.empty_region(),
+        counter.nop100_ticks(),
+        counter.nop100_instructions(),
+        counter.calibrated()
+    );
+    let mut ok = counter.calibrated();
+    ok &= run("HYP", Params::<f32, 0>::paper_hyp(), &counter);
+    ok &= run("VC", Params::<f32, 1>::paper_vc(), &counter);
+    ok &= run("VE", Params::<f32, 1>::paper_ve(), &counter);
+    pieces(&counter);
+    hprintln!("result={}", if ok { "pass" } else { "fail" });
+    exit(if ok { PASS } else { FAIL })
+}
+
+/// One step, not inlined into the measuring loop, so that its whole frame lies below the
+/// loop's stack pointer and the count is that of a call.
+#[inline(never)]
+fn step_once<const N: usize>(
+    model: &mut Generator<f32, N, HISTORY>,
+    input: StepInput<f32>,
+) -> StepOutput<f32, N> {
+    model.step(input)
+}
+
+#[derive(Clone, Copy, Default)]
+struct Bin {
+    steps: u32,
+    total: u64,
+    max: u32,
+}
+
+fn run<const N: usize>(name: &str, params: Params<f32, N>, counter: &InstructionCounter) -> bool {
+    let mut drive = PaperDrive::<f32>::paper(STEPS_PER_CYCLE);
+    let mut model: Generator<f32, N, HISTORY> =
+        match Generator::new(params, InitialState::relaxed(drive.initial_stretch())) {
+            Ok(model) => model,
+            Err(e) => {
+                hprintln!("model={} error=invalid parameter {}", name, e.field);
+                return false;
+            }
+        };
+    let mut bins = [Bin::default(); BINS];
+    let mut total: u64 = 0;
+    let mut max: u32 = 0;
+    let mut max_at: u32 = 0;
+    let mut max_iterations: u8 = 0;
+    let mut iterations_total: u32 = 0;
+    let mut seen = Flags::NONE;
+
+    let mut stack = 0;
+    let mut stack_saturated = false;
+    // A cycle's inputs are made first, so that only the steps run on the painted stack (the
+    // drive's cosf, with its soft-float f64, has a deeper frame than a step).
+    let mut inputs = [StepInput::<f32>::default(); STEPS_PER_CYCLE as usize];
+    let mut step: u32 = 0;
+    while step < STEPS {
+        for input in inputs.iter_mut() {
+            *input = drive.next_input();
+        }
+        let mark = StackMark::paint(PAINT_DEPTH);
+        for &input in inputs.iter() {
+            let t0 = InstructionCounter::now();
+            let out = step_once(&mut model, input);
+            let t1 = InstructionCounter::now();
+            let n = counter.between(t0, t1);
+            total += n as u64;
+            if n > max {
+                max = n;
+                max_at = step;
+            }
+            let k = out.diode_iterations;
+            max_iterations = max_iterations.max(k);
+            iterations_total += k as u32;
+            seen |= out.flags;
+            let bin = &mut bins[(k as usize).min(BINS - 1)];
+            bin.steps += 1;
+            bin.total += n as u64;
+            bin.max = bin.max.max(n);
+            step += 1;
+        }
+        let used = mark.used();
+        stack = stack.max(used);
+        stack_saturated |= used >= mark.depth();
+    }
+
+    hprintln!(
+        "model={} steps={} instructions_total={} instructions_avg={} instructions_max={} max_at_step={} max_diode_iterations={} diode_iterations_total={} stack_bytes={} stack_saturated={} flags_seen={:#06x}",
+        name,
+        STEPS,
+        total,
+        (total + STEPS as u64 / 2) / STEPS as u64,
+        max,
+        max_at,
+        max_iterations,
+        iterations_total,
+        stack,
+        stack_saturated,
+        seen.0
+    );
+    for (k, bin) in bins.iter().enumerate() {
+        if bin.steps > 0 {
+            hprintln!(
+                "model={} diode_iterations={} steps={} instructions_total={} instructions_max={}",
+                name,
+                k,
+                bin.steps,
+                bin.total,
+                bin.max
+            );
+        }
+    }
+    let bad = Flags::DIODE_NOT_CONVERGED.0 | Flags::INPUT_INVALID.0 | Flags::INPUT_SATURATED.0;
+    seen.0 & bad == 0 && !stack_saturated
+}
+
+/// Counts one call of `f(arg)`; `f` goes through `black_box`, so the call is opaque and stays
+/// between the two reads of the counter.
+#[inline(always)]
+fn count<A, R>(counter: &InstructionCounter, f: fn(A) -> R, arg: A) -> u32 {
+    let f = black_box(f);
+    let arg = black_box(arg);
+    let t0 = InstructionCounter::now();
+    let r = f(arg);
+    let t1 = InstructionCounter::now();
+    black_box(r);
+    counter.between(t0, t1)
+}
+
+fn empty_call(x: f32) -> f32 {
+    x
+}
+fn atan(x: f32) -> f32 {
+    x.atan()
+}
+fn ln(x: f32) -> f32 {
+    x.ln()
+}
+fn sqrt(x: f32) -> f32 {
+    Real::sqrt(x)
+}
+fn cos(x: f32) -> f32 {
+    Real::cos(x)
+}
+fn divide((a, b): (f32, f32)) -> f32 {
+    a / b
+}
+fn table_exp(x: f32) -> (f32, f32) {
+    exp_table::exp_with_derivative(x)
+}
+fn permittivity(i1: f32) -> (f32, f32) {
+    black_box(Permittivity::<f32>::paper_quasi_static()).relative_with_derivative(i1)
+}
+fn kinematics(stretch: f32) -> deg_core::Kinematics<f32> {
+    Loading::Equibiaxial.kinematics(stretch)
+}
+fn viscous_rate((k, lv): (&deg_core::Kinematics<f32>, f32)) -> (f32, f32) {
+    Loading::Equibiaxial.viscous_rate(0.0225, k, lv)
+}
+fn next_input(d: &mut PaperDrive<f32>) -> StepInput<f32> {
+    d.next_input()
+}
+
+/// Single calls of the pieces of a step, with arguments typical of the paper's case. Each
+/// count includes a call and return (`empty_call`).
+fn pieces(counter: &InstructionCounter) {
+    let report = |name: &str, n: u32| hprintln!("piece={} instructions={}", name, n);
+    report("empty_call", count(counter, empty_call, -0.3));
+    report("atanf", count(counter, atan, -0.3));
+    report("logf", count(counter, ln, 2.7));
+    report("sqrtf", count(counter, sqrt, 2.7));
+    report("cosf", count(counter, cos, 2.7));
+    report("f32_div", count(counter, divide, (2.7, -0.3)));
+    report("exp_table", count(counter, table_exp, 1.5));
+    report("permittivity_ve", count(counter, permittivity, 12.0));
+    report("kinematics_equibiaxial", count(counter, kinematics, 3.0));
+    let k = Loading::Equibiaxial.kinematics(3.0f32);
+    report("viscous_rate", count(counter, viscous_rate, (&k, 2.9)));
+    let mut d = PaperDrive::<f32>::paper(STEPS_PER_CYCLE);
+    report("drive_next_input", count(counter, next_input, &mut d));
+}
