@@ -1,0 +1,241 @@
+//! The integration loop: steps a diffsol solver from t = 0 to t_end, landing exactly on every
+//! stop (the excitation's breakpoints, e.g. the battery ramp's kink at T/2, and the ends of the
+//! energy windows), restarting the multistep history after a kink, reading the quadrature
+//! states at the stops and interpolating the state at the sample times.
+
+use super::circuit::CircuitPoint;
+use super::constants::{CHARGE, VISCOUS};
+use super::mechanics;
+use super::quadrature::{energies_between, Checkpoint, NOUT, W_MECH_DIRECT};
+use super::rhs::Equations;
+use super::{SolverStatistics, WindowDetail};
+use crate::error::HostError;
+use crate::record::Sample;
+use deg_core::Energies;
+use diffsol::{OdeEquations, OdeSolverMethod, OdeSolverStopReason, Vector};
+
+/// A time the solver must land on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Stop {
+    /// s.
+    pub t: f64,
+    /// The excitation's derivative jumps here: restart the history after it.
+    pub kink: bool,
+}
+
+/// Two times closer than this (relative to max(1, |t|)) are the same stop.
+const SAME_TIME: f64 = 64.0 * f64::EPSILON;
+
+/// The stops in (0, t_end], ascending, near-duplicates merged (a kink wins).
+pub(crate) fn plan_stops(t_end: f64, kinks: &[f64], windows: &[(f64, f64)]) -> Vec<Stop> {
+    let mut stops: Vec<Stop> = kinks
+        .iter()
+        .map(|&t| Stop { t, kink: true })
+        .chain(
+            windows
+                .iter()
+                .flat_map(|&(a, b)| [a, b])
+                .map(|t| Stop { t, kink: false }),
+        )
+        .chain(std::iter::once(Stop {
+            t: t_end,
+            kink: false,
+        }))
+        .filter(|s| s.t > 0.0 && s.t <= t_end)
+        .collect();
+    stops.sort_by(|a, b| a.t.total_cmp(&b.t));
+    let mut merged: Vec<Stop> = Vec::with_capacity(stops.len());
+    for s in stops {
+        match merged.last_mut() {
+            Some(last) if same_time(last.t, s.t) => last.kink |= s.kink,
+            _ => merged.push(s),
+        }
+    }
+    merged
+}
+
+fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= SAME_TIME * a.abs().max(b.abs()).max(1.0)
+}
+
+/// What one integration produced.
+pub(crate) struct Run {
+    pub windows: Vec<Energies<f64>>,
+    pub details: Vec<WindowDetail>,
+    pub samples: Vec<Sample>,
+    pub statistics: SolverStatistics,
+}
+
+/// Integrates with `solver` (already at t = 0 with the initial state) through `stops` and
+/// returns the energies of `windows` and the samples at `sample_times` (any order).
+pub(crate) fn integrate<'a, Eqn, S>(
+    mut solver: S,
+    eq: &Equations<'_>,
+    stops: &[Stop],
+    windows: &[(f64, f64)],
+    sample_times: &[f64],
+) -> Result<Run, HostError>
+where
+    Eqn: OdeEquations<T = f64> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    let fail = |t: f64, e: diffsol::DiffsolError| {
+        HostError::Runtime(format!("reference solver failed near t = {t} s: {e}"))
+    };
+    let nstates = eq.c.nstates();
+    // Sample times in ascending order, each with its index in the caller's order.
+    let mut order: Vec<usize> = (0..sample_times.len()).collect();
+    order.sort_by(|&i, &j| sample_times[i].total_cmp(&sample_times[j]));
+    let mut samples = vec![Sample::default(); sample_times.len()];
+    let mut next_sample = 0;
+    let mut y_buf = vec![0.0; nstates];
+    let mut y_interp = solver.state().y.clone();
+
+    // t = 0 samples from the initial state.
+    while next_sample < order.len() && sample_times[order[next_sample]] <= 0.0 {
+        let i = order[next_sample];
+        copy_out(solver.state().y, &mut y_buf);
+        samples[i] = sample(eq, sample_times[i], &y_buf);
+        next_sample += 1;
+    }
+
+    // Quadrature states and stored energies at t = 0 and at each stop.
+    copy_out(solver.state().y, &mut y_buf);
+    let start = checkpoint(eq, 0.0, &y_buf, [0.0; NOUT]);
+    let mut at_stop: Vec<Checkpoint> = Vec::with_capacity(stops.len());
+    for stop in stops {
+        let t_now = solver.state().t;
+        if !same_time(t_now, stop.t) {
+            solver.set_stop_time(stop.t).map_err(|e| fail(t_now, e))?;
+            loop {
+                let reason = solver.step().map_err(|e| fail(solver.state().t, e))?;
+                let t_step = solver.state().t;
+                while next_sample < order.len() && sample_times[order[next_sample]] <= t_step {
+                    let i = order[next_sample];
+                    let ts = sample_times[i];
+                    solver
+                        .interpolate_inplace(ts, &mut y_interp)
+                        .map_err(|e| fail(ts, e))?;
+                    copy_out(&y_interp, &mut y_buf);
+                    samples[i] = sample(eq, ts, &y_buf);
+                    next_sample += 1;
+                }
+                if matches!(reason, OdeSolverStopReason::TstopReached) {
+                    break;
+                }
+            }
+        }
+        let mut g = [0.0; NOUT];
+        copy_out(solver.state().g, &mut g);
+        copy_out(solver.state().y, &mut y_buf);
+        at_stop.push(checkpoint(eq, stop.t, &y_buf, g));
+        if stop.kink {
+            // The history spans a jump in the drive's derivative: touching the state makes the
+            // solver restart at first order from here (MODEL.md §9, the ramp's kink).
+            let _ = solver.state_mut();
+        }
+    }
+    // Samples past the last stop cannot exist (all are ≤ t_end, the last stop), but guard
+    // against rounding.
+    while next_sample < order.len() {
+        let i = order[next_sample];
+        copy_out(solver.state().y, &mut y_buf);
+        samples[i] = sample(eq, sample_times[i], &y_buf);
+        next_sample += 1;
+    }
+
+    let at = |t: f64| -> &Checkpoint {
+        if t <= 0.0 {
+            return &start;
+        }
+        let k = stops.partition_point(|s| s.t < t - SAME_TIME * t.abs().max(1.0));
+        &at_stop[k.min(at_stop.len() - 1)]
+    };
+    let details = windows
+        .iter()
+        .map(|&(a, b)| {
+            let (a, b) = (at(a), at(b));
+            WindowDetail {
+                w_mech_direct: b.g[W_MECH_DIRECT] - a.g[W_MECH_DIRECT],
+                stored_mech_j: (a.stored_mech, b.stored_mech),
+                electrostatic_j: (a.electrostatic, b.electrostatic),
+            }
+        })
+        .collect();
+    let windows = windows
+        .iter()
+        .map(|&(a, b)| energies_between(at(a), at(b)))
+        .collect();
+    let s = solver.get_statistics();
+    let statistics = SolverStatistics {
+        steps: s.number_of_steps,
+        error_test_failures: s.number_of_error_test_failures,
+        newton_iterations: s.number_of_nonlinear_solver_iterations,
+        newton_failures: s.number_of_nonlinear_solver_fails,
+        linear_solver_setups: s.number_of_linear_solver_setups,
+    };
+    Ok(Run {
+        windows,
+        details,
+        samples,
+        statistics,
+    })
+}
+
+fn copy_out<V: Vector<T = f64>>(v: &V, out: &mut [f64]) {
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = v.get_index(i);
+    }
+}
+
+/// The quadrature states `g` and the stored energies of the state y at time t.
+fn checkpoint(eq: &Equations<'_>, t: f64, y: &[f64], g: [f64; NOUT]) -> Checkpoint {
+    let c = &eq.c;
+    let stretch = eq.excitation.stretch(t);
+    let charge = y[CHARGE];
+    Checkpoint {
+        g,
+        stored_mech: c.volume * mechanics::stored_energy_density(c, stretch, &y[VISCOUS..]),
+        electrostatic: 0.5 * charge * charge / c.capacitance(stretch),
+    }
+}
+
+/// The record of the state y at time t.
+pub(crate) fn sample(eq: &Equations<'_>, t: f64, y: &[f64]) -> Sample {
+    let c = &eq.c;
+    let p: CircuitPoint = eq.circuit(t, y[CHARGE]);
+    let viscous = &y[VISCOUS..];
+    let s1 = mechanics::stress_1(c, &p, viscous);
+    Sample {
+        t,
+        stretch: p.kin.stretch,
+        battery_v: p.battery_v,
+        phi_c_v: p.phi_c,
+        node_v: p.node_v,
+        charge_c: y[CHARGE],
+        capacitance_f: p.cap,
+        i_diode_a: p.i_diode,
+        i_load_a: p.i_load,
+        i_rs_a: p.i_rs,
+        stress_1_pa: s1,
+        stress_2_pa: mechanics::stress_2(c, &p, s1),
+        viscous_stretch: viscous.to_vec(),
+        flags: 0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stops_are_sorted_merged_and_keep_kinks() {
+        let s = plan_stops(201.0, &[0.5], &[(200.0, 201.0), (0.5, 1.0), (0.0, 2.0)]);
+        let t: Vec<f64> = s.iter().map(|s| s.t).collect();
+        assert_eq!(t, vec![0.5, 1.0, 2.0, 200.0, 201.0]);
+        assert!(s[0].kink && !s[1].kink);
+        let s = plan_stops(1.0, &[0.5], &[(0.5 + 1e-16, 1.0)]);
+        assert_eq!(s.len(), 2);
+        assert!(s[0].kink);
+    }
+}
