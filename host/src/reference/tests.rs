@@ -569,72 +569,159 @@ fn rejects_bad_configurations() {
     assert!(simulate_with(&spec, &exc, &base, &too_few).is_err());
 }
 
-/// Prints the figures of the report: `cargo test -p deg-host --release --lib
-/// reference::tests::report -- --ignored --nocapture`.
+#[test]
+fn robust_over_the_papers_parameter_range() {
+    // The corners of the paper's η(f, Rext) surfaces (MODEL.md §8: f 0.1…10 Hz, Rext 1 MΩ…
+    // 1 TΩ), both loadings and diode laws, three periods each: the solver must finish and the
+    // circuit identity close.
+    for (model, loading, mean, amplitude) in [
+        (PaperModel::Ve, Loading::Equibiaxial, 3.0, 0.5),
+        (PaperModel::Vc, Loading::Equibiaxial, 1.8, 0.1),
+        (PaperModel::Hyp, Loading::Uniaxial, 10.621, 2.34),
+    ] {
+        for f in [0.1, 10.0] {
+            for rext in [1e6, 1e12] {
+                for law in [DiodeLaw::NoReverse, DiodeLaw::Shockley] {
+                    let mut spec = paper_spec(model, law);
+                    spec.loading = loading;
+                    spec.circuit.rext_ohm = rext;
+                    let exc = CosineExcitation::paper(mean, amplitude, f, 1000.0);
+                    let t = 1.0 / f;
+                    let r = simulate(
+                        &spec,
+                        &exc,
+                        &ReferenceConfig {
+                            rtol: 1e-8,
+                            t_end: 3.0 * t,
+                            windows: vec![(2.0 * t, 3.0 * t)],
+                            sample_times: vec![],
+                        },
+                    )
+                    .unwrap_or_else(|e| panic!("{model:?} {loading:?} {f} {rext} {law:?}: {e}"));
+                    let e = &r.windows[0];
+                    let scale = e.e_in.abs() + e.e_out.abs() + e.w_mech.abs();
+                    assert!(
+                        e.circuit_imbalance().abs() <= 1e-10 * scale,
+                        "{model:?} {loading:?} {f} {rext} {law:?}: {e:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn runs_on_a_recorded_trace() {
+    // A 1 kHz trace of the paper's drive (PCHIP-interpolated, C¹ only): the solver copes with
+    // its knots and lands within the interpolation error of the analytic drive.
+    use crate::signal::{Pchip, TraceExcitation};
+    let exc = CosineExcitation::paper(3.0, 0.5, 1.0, 1000.0);
+    let t: Vec<f64> = (0..=20_000).map(|i| i as f64 * 1e-3).collect();
+    let y: Vec<f64> = t.iter().map(|&t| exc.stretch(t)).collect();
+    let trace = TraceExcitation {
+        stretch: Pchip::new(t, y),
+        battery: None,
+        ramp: (1000.0, 0.5),
+    };
+    let spec = paper_spec(PaperModel::Vc, DiodeLaw::NoReverse);
+    let config = ReferenceConfig {
+        rtol: 1e-8,
+        t_end: 20.0,
+        windows: vec![(19.0, 20.0)],
+        sample_times: vec![],
+    };
+    let a = simulate(&spec, &trace, &config).unwrap();
+    let b = simulate(&spec, &exc, &config).unwrap();
+    let (a, b) = (&a.windows[0], &b.windows[0]);
+    assert!(rel(a.e_in, b.e_in) < 1e-4, "{} {}", a.e_in, b.e_in);
+    assert!(rel(a.e_out, b.e_out) < 1e-4, "{} {}", a.e_out, b.e_out);
+    assert!(rel(a.w_mech, b.w_mech) < 1e-4, "{} {}", a.w_mech, b.w_mech);
+}
+
+/// Prints the paper's tables as the reference computes them, and timings:
+/// `cargo test -p deg-host --release --lib reference::tests::report -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn report() {
-    let fields = |e: &Energies<f64>| {
-        [
-            e.e_in,
-            e.e_out,
-            e.delta_e(),
-            e.e_c,
-            e.d_diode,
-            e.d_rs,
-            e.d_ri,
-            e.d_viscous,
-            e.w_mech,
-        ]
-    };
-    let names = [
-        "E_in", "E_out", "dE", "E_C", "D_D", "D_Rs", "D_Ri", "D_v", "W",
-    ];
-    let cases: Vec<(&str, ModelSpec, f64, f64, f64)> = {
-        let mut v = vec![];
-        for m in [PaperModel::Hyp, PaperModel::Vc, PaperModel::Ve] {
-            v.push((
-                "equi 1Hz",
-                paper_spec(m, DiodeLaw::NoReverse),
-                3.0,
-                0.5,
-                1.0,
-            ));
-        }
-        let mut u = paper_spec(PaperModel::Vc, DiodeLaw::NoReverse);
-        u.loading = Loading::Uniaxial;
-        u.circuit.rext_ohm = 1e9;
-        v.push(("uni VC 10.621/2.34 1GOhm", u, 10.621, 2.34, 1.0));
-        v
-    };
-    for (label, spec, mean, amp, f) in &cases {
-        let mut runs = vec![];
-        for rtol in [1e-8, 1e-10, 1e-12] {
+    let best_of = |n: usize, f: &dyn Fn() -> ReferenceResult| {
+        let mut best = std::time::Duration::MAX;
+        let mut r = None;
+        for _ in 0..n {
             let t0 = std::time::Instant::now();
-            let r = paper_run(spec, *mean, *amp, *f, rtol);
-            eprintln!(
-                "{label} {:?} rtol {rtol:e}: {:?}, {:?}",
-                spec.permittivity,
-                t0.elapsed(),
-                r.statistics
-            );
-            runs.push(r.windows[0]);
+            r = Some(f());
+            best = best.min(t0.elapsed());
         }
-        let truth = fields(&runs[2]);
-        for (k, r) in runs.iter().take(2).enumerate() {
-            let line: Vec<String> = fields(r)
-                .iter()
-                .zip(truth.iter())
-                .zip(names)
-                .map(|((a, b), n)| format!("{n} {:.1e}", (a - b) / b))
-                .collect();
+        (best, r.unwrap())
+    };
+    eprintln!("201 s paper run (VC, 1 Hz, window [200, 201]), best of 5:");
+    for model in [PaperModel::Hyp, PaperModel::Vc, PaperModel::Ve] {
+        let spec = paper_spec(model, DiodeLaw::NoReverse);
+        for rtol in [1e-8, 1e-10] {
+            let (t, r) = best_of(5, &|| paper_run(&spec, 3.0, 0.5, 1.0, rtol));
+            eprintln!("  {model:?} rtol {rtol:e}: {t:?}, {:?}", r.statistics);
+        }
+    }
+    eprintln!("Table CyclePerformance_amplitude (VC, f = 1 Hz, NoReverse), kJ/m3:");
+    let spec = paper_spec(PaperModel::Vc, DiodeLaw::NoReverse);
+    for (amplitude, e_in, e_out) in [
+        (0.1, 1.067, 1.142),
+        (0.25, 1.303, 1.771),
+        (0.5, 1.906, 4.362),
+    ] {
+        let e = per_volume(
+            &spec,
+            &paper_run(&spec, 3.0, amplitude, 1.0, 1e-10).windows[0],
+        );
+        eprintln!(
+            "  {amplitude}: E_in {:.5} ({e_in}, {:+.3} %) E_out {:.5} ({e_out}, {:+.3} %) dE {:.5} W {:.5} eta {:.3} %",
+            e.e_in,
+            100.0 * (e.e_in - e_in) / e_in,
+            e.e_out,
+            100.0 * (e.e_out - e_out) / e_out,
+            e.delta_e(),
+            e.w_mech,
+            100.0 * e.eta()
+        );
+    }
+    eprintln!("Table CyclePerformance_Hyperelasticity, kJ/m3 (paper dE, W, eta):");
+    let table = [
+        (PaperModel::Hyp, 0.1, 1.763, 1.792, 13.48),
+        (PaperModel::Hyp, 1.0, 2.456, 2.482, 55.95),
+        (PaperModel::Vc, 0.1, 1.763, 3.419, 11.99),
+        (PaperModel::Vc, 1.0, 2.456, 2.645, 53.94),
+        (PaperModel::Ve, 0.1, 0.374, 2.068, 3.01),
+        (PaperModel::Ve, 1.0, 1.661, 2.032, 44.32),
+    ];
+    for law in [DiodeLaw::NoReverse, DiodeLaw::Shockley] {
+        for (model, f, d, w, eta) in table {
+            let spec = paper_spec(model, law);
+            let e = per_volume(&spec, &paper_run(&spec, 3.0, 0.5, f, 1e-10).windows[0]);
             eprintln!(
-                "   rel err vs 1e-12 (rtol 1e-{}): {}",
-                8 + 2 * k,
-                line.join(" ")
+                "  {law:?} {model:?} {f} Hz: dE {:.4} ({d}, {:+.2} %) W {:.4} ({w}, {:+.2} %) eta {:.3} % ({eta}) E_in {:.4} E_out {:.4}",
+                e.delta_e(),
+                100.0 * (e.delta_e() - d) / d,
+                e.w_mech,
+                100.0 * (e.w_mech - w) / w,
+                100.0 * e.eta(),
+                e.e_in,
+                e.e_out
             );
         }
-        let e = per_volume(spec, &runs[2]);
-        eprintln!("   kJ/m3: {:?} dE {} eta {}", e, e.delta_e(), e.eta());
+    }
+    eprintln!("Equal capacitance change, HYP, Rext = 1 GOhm, f = 1 Hz (text: 15.16 %, 13.04 %):");
+    for (loading, mean, amplitude) in [
+        (Loading::Equibiaxial, 1.8, 0.1),
+        (Loading::Uniaxial, 10.621, 2.34),
+    ] {
+        for law in [DiodeLaw::NoReverse, DiodeLaw::Shockley] {
+            let mut spec = paper_spec(PaperModel::Hyp, law);
+            spec.loading = loading;
+            spec.circuit.rext_ohm = 1e9;
+            let e = per_volume(
+                &spec,
+                &paper_run(&spec, mean, amplitude, 1.0, 1e-10).windows[0],
+            );
+            eprintln!("  {loading:?} {law:?}: eta {:.3} %", 100.0 * e.eta());
+        }
     }
 }
