@@ -60,7 +60,7 @@ fn steps_converge<T: Real>(
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(400))]
+    #![proptest_config(ProptestConfig::with_cases(2000))]
 
     #[test]
     fn models_converge_f64(
@@ -78,16 +78,19 @@ proptest! {
         steps_converge::<f32>(battery, rext, dt, l0, l1, uni, nr)?;
     }
 
-    /// The raw equation a·E(x) + b·x = c from any start: a = Is, b ∈ [1e-16, 1] A, c ∈ ±1 A.
+    /// The raw equation a·E(x) + b·x = c from any start: a = Is ∈ [1e-12, 1e-5] A,
+    /// b ∈ [1e-16, 1] A, c ∈ ±1 A, guesses anywhere in ±1e3 (|φD| ≤ 25 V) or far out, within
+    /// 12 iterations (half the bound).
     #[test]
     fn equation_converges_from_any_guess(
-        b in log_uniform(1e-16, 1.0), c_mag in log_uniform(1e-14, 1.0), positive: bool,
-        guess in -1e6f64..1e3,
+        a in log_uniform(1e-12, 1e-5), b in log_uniform(1e-16, 1.0), c_mag in log_uniform(1e-14, 1.0),
+        positive: bool, near in -1e3f64..1e3, far in -1e7f64..1e7, use_far in 0u8..4,
     ) {
         let c = if positive { c_mag } else { -c_mag };
-        let s = solve(1e-7, b, c, guess);
-        prop_assert!(s.converged, "{s:?}");
-        let s32 = solve(1e-7f32, b as f32, c as f32, guess as f32);
-        prop_assert!(s32.converged, "{s32:?}");
+        let guess = if use_far == 0 { far } else { near };
+        let s = solve(a, b, c, guess);
+        prop_assert!(s.converged && s.iterations <= 12, "{s:?}");
+        let s32 = solve(a as f32, b as f32, c as f32, guess as f32);
+        prop_assert!(s32.converged && s32.iterations <= 12, "{s32:?}");
     }
 }

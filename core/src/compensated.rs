@@ -47,6 +47,13 @@ impl<T: Real> Compensated<T> {
         self.add(-other.correction);
     }
 
+    /// Flips the sign of the sum.
+    #[inline]
+    pub fn negate(&mut self) {
+        self.sum = -self.sum;
+        self.correction = -self.correction;
+    }
+
     /// The total.
     #[inline]
     pub fn value(&self) -> T {

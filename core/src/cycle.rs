@@ -72,6 +72,9 @@ impl<T: Real> Partial<T> {
         self.stretch_min = self.stretch_min.min(stretch);
         self.stretch_max = self.stretch_max.max(stretch);
     }
+    fn is_empty(&self) -> bool {
+        self.min_stress == T::MAX
+    }
     fn merge(&mut self, o: &Self) {
         self.energies.merge(&o.energies);
         self.min_stress = self.min_stress.min(o.min_stress);
@@ -95,6 +98,10 @@ pub struct CycleTracker<T, const K: usize> {
     pending: Partial<T>,
     completed: u32,
     history: HistoryBuf<CycleSummary<T>, K>,
+    /// Energies of the cycles closed since the window mark.
+    closed_since_mark: EnergyAccumulator<T>,
+    /// What `current + pending` held at the mark (subtracted once, when that cycle closes).
+    mark_offset: EnergyAccumulator<T>,
 }
 
 impl<T: Real, const K: usize> CycleTracker<T, K> {
@@ -111,7 +118,28 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
             pending: Partial::empty(),
             completed: 0,
             history: HistoryBuf::new(),
+            closed_since_mark: EnergyAccumulator::new(),
+            mark_offset: EnergyAccumulator::new(),
         }
+    }
+
+    /// The energies since the last [`CycleTracker::mark_window`] (or the start), J: the closed
+    /// cycles since then plus the open one, less what the open one held at the mark. Keeping the
+    /// window this way costs nothing per step.
+    pub fn window(&self) -> Energies<T> {
+        let mut total = self.closed_since_mark;
+        total.merge(&self.current.energies);
+        total.merge(&self.pending.energies);
+        total.merge_negated(&self.mark_offset);
+        total.value()
+    }
+
+    /// Starts a new energy window at the current sample.
+    pub fn mark_window(&mut self) {
+        self.closed_since_mark = EnergyAccumulator::new();
+        let mut open = self.current.energies;
+        open.merge(&self.pending.energies);
+        self.mark_offset = open;
     }
 
     /// Feeds the step that ended at `time` with stretch `stretch`, its energy increments and its
@@ -129,8 +157,10 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
                     // A new candidate minimum: everything up to it belongs to the current cycle.
                     self.extreme = stretch;
                     self.candidate_time = time;
-                    let pending = core::mem::replace(&mut self.pending, Partial::empty());
-                    self.current.merge(&pending);
+                    if !self.pending.is_empty() {
+                        let pending = core::mem::replace(&mut self.pending, Partial::empty());
+                        self.current.merge(&pending);
+                    }
                     self.current.add(increments, stress, stretch);
                     None
                 } else {
@@ -161,6 +191,9 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
     fn close(&mut self) -> Option<CycleSummary<T>> {
         let finished = core::mem::replace(&mut self.current, self.pending);
         self.pending = Partial::empty();
+        self.closed_since_mark.merge(&finished.energies);
+        self.closed_since_mark.merge_negated(&self.mark_offset);
+        self.mark_offset = EnergyAccumulator::new();
         let start = self.boundary_time;
         let had_boundary = self.has_boundary;
         self.has_boundary = true;

@@ -9,13 +9,16 @@
 //! unique. Solving for x rather than for the node voltage keeps the diode current accurate in
 //! f32 (MODEL.md §9).
 //!
-//! The iteration is Newton's, safeguarded so that it cannot diverge:
-//! - from the right of the root (f > 0) Newton on a convex increasing f moves left and never
-//!   overshoots;
-//! - from the left it overshoots once; when that overshoot is large the step is replaced by
-//!   x* = ln((c − b·x)/a), which also lies right of the root (there a·e^x* = c − b·x ≥ c − b·root)
-//!   and is close to it when the exponential dominates;
-//! - every iterate is kept inside the bracket [lo, hi] known so far, by bisection if needed.
+//! The iteration is Newton's, on whichever of two equivalent forms is nearly linear at the
+//! current iterate, so that it converges in a few steps from any start:
+//! - where the exponential dominates the slope (c − b·x > b, i.e. a·e^x > b near the root),
+//!   on the log form g(x) = x − ln((c − b·x)/a) = 0, whose curvature b²/(c − b·x)² is < 1 there;
+//!   f = (c − b·x)(e^g − 1), so |g| bounds the relative residual and no exponential is needed;
+//! - elsewhere (the linear term dominates) on f itself, with the tabulated exponential.
+//!
+//! Both forms are increasing and convex, so from the right of the root Newton never overshoots;
+//! every iterate is kept inside the bracket [lo, hi] known so far (hi starts at c/b, where
+//! f = a·E > 0), by bisection when a step would leave it.
 //!
 //! At most [`MAX_ITERATIONS`] iterations; stops when the relative residual
 //! |f| / (a·E + |b·x| + |c|) is below [`residual_tolerance`].
@@ -42,7 +45,7 @@ pub fn residual_tolerance<T: Real>() -> T {
 pub struct DiodeSolution<T> {
     /// x = φD/(n vT) at the root.
     pub x: T,
-    /// Iterations used (each one evaluation of the tabulated exponential).
+    /// Iterations used (each one evaluation of the tabulated exponential or of a logarithm).
     pub iterations: u8,
     /// Relative residual |f| / (a·E + |b·x| + |c|) at the returned x.
     pub residual: T,
@@ -50,13 +53,12 @@ pub struct DiodeSolution<T> {
     pub converged: bool,
 }
 
-/// Solves a·E(x) + b·x − c = 0 for x, starting from `guess` (the previous step's root).
+/// Solves a·E(x) + b·x − c = 0 for x, starting from `guess` (e.g. the previous step's root).
 ///
 /// Requires a > 0, b > 0 and finite c (the caller guarantees them); never panics, never NaN
 /// for finite inputs.
 pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
     let tol = residual_tolerance::<T>();
-    // Bracket: f(c/b) = a·E(c/b) > 0, so the root is below c/b; f(x) ≤ 0 for x ≤ (c − a·E(c/b))/b.
     let upper = c / b;
     let mut hi = upper;
     let mut lo = -T::MAX;
@@ -73,16 +75,36 @@ pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
         converged: false,
     };
     let mut iteration: u8 = 0;
+    // c/b is an analytic bound, not an evaluated point: a Newton step beyond it may land on it.
+    let mut hi_evaluated = false;
+    let mut log_form_usable = true;
     while iteration < MAX_ITERATIONS {
         iteration += 1;
-        let (e, de) = exp_table::exp_with_derivative(x);
-        let ae = a * e;
-        let f = ae + b * x - c;
-        let scale = ae + (b * x).abs() + c.abs();
-        let residual = if scale > T::ZERO {
-            f.abs() / scale
+        let headroom = c - b * x;
+        // The log form where the exponential dominates near x. Below x = −30 the exponential
+        // is below 1e-13 of any admissible slope b (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and g would lose
+        // its absolute accuracy (eps·|x|).
+        let log_form = log_form_usable && headroom > b && x > T::from_f64(-30.0);
+        let (right_of_root, step, residual) = if log_form {
+            // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0.
+            let g = x - (headroom / a).ln();
+            let scale = headroom + (b * x).abs() + c.abs();
+            (
+                g > T::ZERO,
+                g / (T::ONE + b / headroom),
+                g.abs() * headroom / scale,
+            )
         } else {
-            T::ZERO
+            let (e, de) = exp_table::exp_with_derivative(x);
+            let ae = a * e;
+            let f = ae + b * x - c;
+            let scale = ae + (b * x).abs() + c.abs();
+            let residual = if scale > T::ZERO {
+                f.abs() / scale
+            } else {
+                T::ZERO
+            };
+            (f > T::ZERO, f / (a * de + b), residual)
         };
         best = DiodeSolution {
             x,
@@ -93,19 +115,20 @@ pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
         if best.converged {
             break;
         }
-        if f > T::ZERO {
+        if log_form && step.abs() <= T::from_f64(8.0) * T::EPSILON * x.abs().max(T::ONE) {
+            // g cannot resolve further (f32 near its precision): finish on f.
+            log_form_usable = false;
+        }
+        if right_of_root {
             hi = x;
+            hi_evaluated = true;
         } else {
             lo = x;
         }
-        let mut next = x - f / (a * de + b);
-        if f < T::ZERO && next - x > T::from_f64(2.0) {
-            let headroom = c - b * x;
-            if headroom > T::ZERO {
-                next = next.min((headroom / a).ln());
-            }
-        }
-        if !(next > lo && next < hi) {
+        let mut next = x - step;
+        if next >= hi && !hi_evaluated {
+            next = hi;
+        } else if !(next > lo && next < hi) {
             next = if lo > -T::MAX {
                 T::from_f64(0.5) * (lo + hi)
             } else {

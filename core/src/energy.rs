@@ -113,6 +113,25 @@ impl<T: Real> EnergyAccumulator<T> {
         self.w_mech.merge(&o.w_mech);
     }
 
+    /// Subtracts another accumulator.
+    #[inline]
+    pub fn merge_negated(&mut self, o: &Self) {
+        let mut neg = *o;
+        for c in [
+            &mut neg.e_in,
+            &mut neg.e_out,
+            &mut neg.e_c,
+            &mut neg.d_diode,
+            &mut neg.d_rs,
+            &mut neg.d_ri,
+            &mut neg.d_viscous,
+            &mut neg.w_mech,
+        ] {
+            c.negate();
+        }
+        self.merge(&neg);
+    }
+
     /// The totals.
     pub fn value(&self) -> Energies<T> {
         Energies {

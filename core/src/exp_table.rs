@@ -22,8 +22,10 @@
 
 use crate::real::Real;
 
-/// Lower end of the tabulated range (dimensionless exponent; e^−80 ≈ 1.8e-35 is normal in f32).
-pub const X_MIN: f64 = -80.0;
+/// Lower end of the tabulated range (dimensionless exponent). e^−50 ≈ 2e-22 keeps the tail and
+/// its product with Is normal in f32 for any reachable argument (|x| < 1e7): subnormal
+/// arithmetic costs ~100 cycles per operation on x86. The diode current there is nil anyway.
+pub const X_MIN: f64 = -50.0;
 /// Upper end of the tabulated range (e^60 ≈ 1.1e26; the diode never gets near it).
 pub const X_MAX: f64 = 60.0;
 

@@ -21,7 +21,7 @@ use crate::circuit::DiodeLaw;
 use crate::compensated::Compensated;
 use crate::cycle::CycleTracker;
 use crate::diode;
-use crate::energy::{Energies, EnergyAccumulator};
+use crate::energy::Energies;
 use crate::error::ParamError;
 use crate::loading::{equilibrium_energy, Kinematics, Loading};
 use crate::output::{Flags, StepInput, StepOutput};
@@ -71,6 +71,8 @@ struct Derived<T, const N: usize> {
     kappa: T,
     /// n vT, V.
     n_vt: T,
+    /// 1/(n vT), 1/V.
+    inv_n_vt: T,
     /// Is added to K for the Shockley law's −1 term, A.
     reverse_offset: T,
     beta_mu: [T; N],
@@ -106,9 +108,9 @@ struct Node<T> {
 impl<T: Real> Node<T> {
     /// Replaces the charge and what follows from it (φC, i_Ri).
     #[inline]
-    fn set_charge(&mut self, charge: T, cap: T, inv_ri: T) {
+    fn set_charge(&mut self, charge: T, inv_cap: T, inv_ri: T) {
         self.charge = charge;
-        self.phi_c = charge / cap;
+        self.phi_c = charge * inv_cap;
         self.i_ri = self.phi_c * inv_ri;
     }
 }
@@ -132,11 +134,14 @@ pub struct Generator<T, const N: usize, const K: usize> {
     charge: Compensated<T>,
     /// Q0 − Q−1, the previous step's charge increment (BDF2 history).
     charge_step_prev: T,
+    /// φD one step back, V (for the diode's warm start).
+    phi_d_prev: T,
+    /// (h, h_prev, w, b·h) of the last BDF2 coefficients: recomputed only when dt changes.
+    bdf2_cache: (T, T, T, T),
     dt_prev: T,
     battery: T,
     powers: Powers<T>,
     last: StepOutput<T, N>,
-    window: EnergyAccumulator<T>,
     cycles: CycleTracker<T, K>,
 }
 
@@ -198,6 +203,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             inv_rext: T::ONE / c.rext_ohm,
             kappa: inv_rs + inv_ri,
             n_vt: c.diode.ideality * c.diode.thermal_voltage_v,
+            inv_n_vt: T::ONE / (c.diode.ideality * c.diode.thermal_voltage_v),
             reverse_offset: match c.diode.law {
                 DiodeLaw::Shockley => c.diode.saturation_current_a,
                 DiodeLaw::NoReverse => T::ZERO,
@@ -217,6 +223,8 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             viscous_force: [T::ZERO; N],
             charge: Compensated::from_value(initial.charge_c),
             charge_step_prev: T::ZERO,
+            bdf2_cache: (T::ZERO, T::ZERO, T::ZERO, T::ZERO),
+            phi_d_prev: T::ZERO,
             dt_prev: T::ZERO,
             battery: initial.battery_v,
             powers: Powers::default(),
@@ -241,15 +249,20 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
                 diode_iterations: 0,
                 diode_residual: T::ZERO,
             },
-            window: EnergyAccumulator::new(),
             cycles: CycleTracker::new(params.options.cycle_hysteresis, initial.stretch),
         };
         // t = 0: the algebraic constraint alone (Q fixed: α = Q0, β = 0).
-        let (eps_r, deps_r) = params.permittivity.relative_with_derivative(kin.i1);
+        let eps_r = params.permittivity.relative(kin.i1);
         let cap = derived.capacitance_scale * eps_r * kin.shape;
-        let node = model.solve_node(initial.charge_c, T::ZERO, cap, initial.battery_v, T::ZERO);
+        let node = model.solve_node(
+            initial.charge_c,
+            T::ZERO,
+            T::ONE / cap,
+            initial.battery_v,
+            T::ZERO,
+        );
         model.viscous_force = model.forces(&kin, &initial.viscous_stretch);
-        let (s1, s2) = model.stresses(&kin, &initial.viscous_stretch, eps_r, deps_r, node.phi_c);
+        let (s1, s2) = model.stresses(&kin, &initial.viscous_stretch, eps_r, node.phi_c);
         model.powers = Self::powers_of(&node, initial.battery_v, c.rs_ohm);
         model.last = model.output(
             T::ZERO,
@@ -324,27 +337,34 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         }
 
         // 2.–3. Charge and node.
-        let (eps_r, deps_r) = self.params.permittivity.relative_with_derivative(kin1.i1);
+        let eps_r = self.params.permittivity.relative(kin1.i1);
         let cap = self.derived.capacitance_scale * eps_r * kin1.shape;
+        let inv_cap = T::ONE / cap;
         let charge0 = self.charge.value();
-        let (history_weight, b) = bdf2_coefficients(h, self.dt_prev);
-        let bh = b * h;
-        let denom = T::ONE + bh * self.derived.kappa / cap;
+        if h != self.bdf2_cache.0 || self.dt_prev != self.bdf2_cache.1 {
+            let (w, b) = bdf2_coefficients(h, self.dt_prev);
+            self.bdf2_cache = (h, self.dt_prev, w, b * h);
+        }
+        let (_, _, history_weight, bh) = self.bdf2_cache;
+        let denom = T::ONE + bh * self.derived.kappa * inv_cap;
         let history = history_weight * self.charge_step_prev;
         let alpha = (charge0 + history) / denom;
         let beta = bh * self.derived.inv_rs / denom;
-        let mut node = self.solve_node(alpha, beta, cap, battery, self.last.phi_d_v);
+        // Warm start: the diode voltage extrapolated linearly from the last two steps.
+        let phi_d_guess =
+            self.last.phi_d_v + (self.last.phi_d_v - self.phi_d_prev) * (h / self.dt_prev.max(h));
+        let mut node = self.solve_node(alpha, beta, inv_cap, battery, phi_d_guess);
         // The charge from the BDF2 relation itself, Q1 − Q0 = w (Q0 − Q−1) + b h dQ/dt(t1), with
         // the solved currents: algebraically α + β v_N, but free of the cancellation in α + β v_N.
         let charge_step = history + bh * (node.i_rs - node.i_ri);
         self.charge.add(charge_step);
-        node.set_charge(self.charge.value(), cap, self.derived.inv_ri);
+        node.set_charge(self.charge.value(), inv_cap, self.derived.inv_ri);
         if !node.solution.converged {
             flags |= Flags::DIODE_NOT_CONVERGED;
         }
 
         // 4. Stresses, powers and energy increments.
-        let (s1, s2) = self.stresses(&kin1, &lv1, eps_r, deps_r, node.phi_c);
+        let (s1, s2) = self.stresses(&kin1, &lv1, eps_r, node.phi_c);
         let forces1 = self.forces(&kin1, &lv1);
         let powers1 = Self::powers_of(&node, battery, self.params.circuit.rs_ohm);
         let p0 = self.powers;
@@ -374,7 +394,6 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
                 * (self.last.stress_1_pa + s1)
                 * (stretch - kin0.stretch),
         };
-        self.window.add(&increments);
         self.time.add(h);
         let time = self.time.value();
         if self
@@ -387,6 +406,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
 
         // Shift the state.
         self.charge_step_prev = charge_step;
+        self.phi_d_prev = self.last.phi_d_v;
         self.dt_prev = h;
         self.kin = kin1;
         self.viscous_stretch = lv1;
@@ -399,16 +419,19 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
 
     /// Solves the node for the implicit charge update Q1 = α + β v_N at capacitance `cap`.
     #[inline]
-    fn solve_node(&self, alpha: T, beta: T, cap: T, battery: T, phi_d_guess: T) -> Node<T> {
+    fn solve_node(&self, alpha: T, beta: T, inv_cap: T, battery: T, phi_d_guess: T) -> Node<T> {
         let d = &self.derived;
-        let inv_cap = T::ONE / cap;
         let keep = T::ONE - beta * inv_cap;
         let p = battery * keep - alpha * inv_cap;
         let g = keep * d.inv_rs + d.inv_rext;
         let k = p * d.inv_rs + battery * d.inv_rext;
         let is = self.params.circuit.diode.saturation_current_a;
-        let inv_nvt = T::ONE / d.n_vt;
-        let solution = diode::solve(is, g * d.n_vt, k + d.reverse_offset, phi_d_guess * inv_nvt);
+        let solution = diode::solve(
+            is,
+            g * d.n_vt,
+            k + d.reverse_offset,
+            phi_d_guess * d.inv_n_vt,
+        );
         let phi_d = solution.x * d.n_vt;
         let node_v = battery - phi_d;
         let i_rs = (p - phi_d * keep) * d.inv_rs;
@@ -430,7 +453,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
 
     /// S1 and S2 in Pa at the given state.
     #[inline]
-    fn stresses(&self, kin: &Kinematics<T>, lv: &[T; N], eps_r: T, deps_r: T, phi_c: T) -> (T, T) {
+    fn stresses(&self, kin: &Kinematics<T>, lv: &[T; N], eps_r: T, phi_c: T) -> (T, T) {
         let loading = self.params.loading;
         let d = &self.derived;
         let eps0 = T::from_f64(VACUUM_PERMITTIVITY);
@@ -441,6 +464,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         }
         s1 += loading.electric_stress(eps, phi_c, d.inv_h0_sq, kin);
         if self.params.options.stress_form == StressForm::Consistent {
+            let (_, deps_r) = self.params.permittivity.relative_with_derivative(kin.i1);
             s1 += loading.electrostriction_stress(eps0 * deps_r, phi_c, d.inv_h0_sq, kin);
         }
         let s2 = loading.second_stress(s1, eps, phi_c, d.inv_h0_sq, kin);
@@ -531,17 +555,17 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
 
     /// Energies since the model started or since the last [`Generator::reset_window`], J.
     pub fn window(&self) -> Energies<T> {
-        self.window.value()
+        self.cycles.window()
     }
 
     /// Starts a new energy window.
     pub fn reset_window(&mut self) {
-        self.window = EnergyAccumulator::new();
+        self.cycles.mark_window();
     }
 
     /// Returns the window's energies and starts a new window.
     pub fn take_window(&mut self) -> Energies<T> {
-        let e = self.window.value();
+        let e = self.window();
         self.reset_window();
         e
     }

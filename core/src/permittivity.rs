@@ -100,6 +100,18 @@ impl<T: Real> Permittivity<T> {
         matches!(self, Permittivity::Electrostrictive { .. })
     }
 
+    /// ε_r(I1), dimensionless.
+    #[inline]
+    pub fn relative(&self, i1: T) -> T {
+        match *self {
+            Permittivity::Constant { relative } => relative,
+            Permittivity::Electrostrictive { a, alpha } => {
+                let [a0, a1, a2, a3] = alpha;
+                a / (a0 + a1 * (a2 + a3 * (i1 - T::from_f64(3.0))).atan())
+            }
+        }
+    }
+
     /// ε_r(I1) and dε_r/dI1 (dimensionless).
     #[inline]
     pub fn relative_with_derivative(&self, i1: T) -> (T, T) {

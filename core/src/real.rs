@@ -157,7 +157,13 @@ impl Real for f64 {
     }
     #[inline]
     fn floor_i32(self) -> i32 {
-        libm::floor(self) as i32
+        // A saturating cast (truncation) corrected for negatives: no libm call on the hot path.
+        let t = self as i32;
+        if (t as f64) > self {
+            t - 1
+        } else {
+            t
+        }
     }
     #[inline]
     fn pow2i(k: i32) -> Self {
@@ -249,7 +255,12 @@ impl Real for f32 {
     }
     #[inline]
     fn floor_i32(self) -> i32 {
-        libm::floorf(self) as i32
+        let t = self as i32;
+        if (t as f32) > self {
+            t - 1
+        } else {
+            t
+        }
     }
     #[inline]
     fn pow2i(k: i32) -> Self {

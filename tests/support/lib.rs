@@ -1,6 +1,6 @@
 //! Shared helpers for the workspace's integration tests and benches (the root package `deg`).
 
-use deg_core::{CosineStretch, Energies, Generator, InitialState, PaperDrive, Params, Real};
+use deg_core::{CosineStretch, Energies, Flags, Generator, InitialState, PaperDrive, Params, Real};
 
 /// The paper's drive (λo − Λ cos 2πft, 1 kV ramp over T/2) at `steps_per_cycle`.
 pub fn paper_drive<T: Real>(
@@ -34,12 +34,20 @@ pub fn core_cycle<T: Real, const N: usize>(
     let mut g: Generator<T, N, 4> =
         Generator::new(params, InitialState::relaxed(drive.initial_stretch()))
             .expect("valid parameters");
+    let mut step = |g: &mut Generator<T, N, 4>| {
+        let out = g.step(drive.next_input());
+        assert!(
+            !out.flags.contains(Flags::DIODE_NOT_CONVERGED),
+            "diode not converged at t = {} s ({steps_per_cycle} steps per cycle): {out:?}",
+            out.time_s.to_f64()
+        );
+    };
     for _ in 0..warm_cycles as u64 * steps_per_cycle as u64 {
-        g.step(drive.next_input());
+        step(&mut g);
     }
     g.reset_window();
     for _ in 0..steps_per_cycle {
-        g.step(drive.next_input());
+        step(&mut g);
     }
     let e = g.window().scaled(T::from_f64(1e-3) / g.volume_m3());
     Energies {
