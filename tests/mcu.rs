@@ -26,17 +26,17 @@ use std::sync::OnceLock;
 use deg_core::{Energies, Flags, Generator, InitialState, PaperDrive, Params, HASH_SEED};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
-/// measured on 2026-12-13 (deg-core at 5fc2f9e, rustc 1.95.0, QEMU 10.0.2, `budget` image)
-/// plus 5 %, rounded up. They guard against regressions; lower them when the core gets faster.
-/// HYP and VC peak once per cycle where the diode solve needs 21 iterations.
+/// measured on 2026-12-13 (deg-core at 13911c8, rustc 1.95.0, QEMU 10.0.2, `budget` image:
+/// HYP 716.7 / 1289, VC 866.7 / 1439, VE 929.4 / 1464) plus 5 %, rounded up. They guard
+/// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 931, 4289), ("VC", 1062, 4420), ("VE", 1139, 1893)];
+    [("HYP", 753, 1354), ("VC", 911, 1511), ("VE", 976, 1538)];
 
 /// Issue 5's performance target for an f32 VE step, instructions. Not met yet: printed, not
 /// asserted (the core's optimisation is a separate piece of work).
 const VE_TARGET: u32 = 500;
 
-/// Stack one step may use, bytes (measured 404 B HYP, 428 B VC and VE on 2026-12-13).
+/// Stack one step may use, bytes (measured on 2026-12-13: 396 B HYP, 444 B VC and VE).
 const STACK_BUDGET: usize = 512;
 
 /// Flash the model may take in the image, bytes.
@@ -488,7 +488,9 @@ fn flash_bytes(elf: &Path) -> usize {
 /// cycle detector, energy windows, and the libm and compiler-builtins routines they pull in)
 /// adds to a firmware; flash(drive) − flash(baseline) is the paper's excitation `PaperDrive`
 /// (its cosf works in soft-float f64) and the output hash, which a board's firmware does not
-/// need. The budget applies to the model.
+/// need. The budget applies to the model. For comparison the `control` image (the docs'
+/// control loop, which prints less than `baseline`) is printed too: how much the model takes
+/// depends a little on how LTO inlines it into its caller.
 #[test]
 #[ignore = "needs QEMU and the thumbv7em target: run scripts/mcu-check"]
 fn core_flash_within_budget() {
@@ -496,12 +498,15 @@ fn core_flash_within_budget() {
     let paper = flash_bytes(&image("paper"));
     let drive = flash_bytes(&image("drive"));
     let baseline = flash_bytes(&image("baseline"));
+    let control = flash_bytes(&image("control"));
     let model = paper - drive;
     println!(
         "MCU flash: paper image {paper} B, drive image {drive} B, baseline image {baseline} B; \
-         model {model} B (budget {FLASH_BUDGET} B), drive and hash {} B, all of deg-core {} B",
+         model {model} B (budget {FLASH_BUDGET} B), drive and hash {} B, all of deg-core {} B; \
+         control-loop image {control} B ({} B over baseline)",
         drive - baseline,
-        paper - baseline
+        paper - baseline,
+        control.saturating_sub(baseline)
     );
     assert!(
         model <= FLASH_BUDGET,

@@ -6,14 +6,14 @@ Runs the `profile` image (3 000 VE steps of the paper's case, each through a non
 executed instruction is logged with its address, and charges each instruction executed inside
 `step_once` to the statement of `Generator::step` it belongs to: its own source line, or the
 line of the call it is under (inclusive: the diode solve, the cycle tracker, memcpy, libm).
-Addresses are mapped to source lines, inlined frames included, by llvm-symbolizer (Debian
-package llvm, or `rustup component add llvm-tools` has none: install `llvm`).
+Addresses are mapped to source lines, inlined frames included, by llvm-symbolizer (Debian's
+`llvm` package; rustup's llvm-tools has none), and disassembled by llvm-objdump (llvm-tools).
 
     cargo build --release --bin profile        # in firmware/
     python3 tools/profile.py                   # in firmware/; ~20 s
 
-Counts are instructions (not cycles), averaged per step; their total matches the `budget`
-image's VE average to within a few instructions of call overhead.
+Counts are instructions (not cycles), averaged per step; their total comes within ~1 % of the
+`budget` image's VE average (which covers all 201 000 steps, not the first 3 000).
 """
 import collections
 import os
