@@ -4,6 +4,7 @@
 //! plots, and the `deg` command. Data flows one way: excitation ([`signal`]) → engine (the core
 //! or the reference) → samples and energies ([`record`]) → tools.
 
+pub mod calibrate;
 pub mod error;
 pub mod model;
 pub mod record;

@@ -1,0 +1,415 @@
+//! Reading and validating calibration data (CSV with a header row).
+//!
+//! - Tensile tests: columns `strain_rate_per_s` (δ̇, 1/s, > 0), `time_s` (t, s, ≥ 0, strictly
+//!   increasing within each strain rate) or instead `stretch` (λ ≥ 1, strictly increasing; then
+//!   t = ln(λ)/δ̇), and `nominal_stress_pa` (S1, Pa). Rows of different strain rates may be in any
+//!   order; a test is all rows with the same δ̇. If both `time_s` and `stretch` are present,
+//!   `time_s` is used.
+//! - Permittivity: columns `stretch` (equibiaxial λ > 0) and `eps_r` (ε_r > 0).
+//!
+//! Other columns are ignored. Lines starting with `#` are comments; blank lines are skipped.
+//! Errors name the file and the 1-based physical line (the header is line 1 unless comments
+//! precede it).
+
+use crate::error::HostError;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+use super::tensile::time_at;
+
+/// One constant-strain-rate test.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TensileCurve {
+    /// δ̇ in 1/s.
+    pub strain_rate_per_s: f64,
+    /// Sample times in s, strictly increasing.
+    pub time_s: Vec<f64>,
+    /// Measured nominal stress S1 in Pa.
+    pub stress_pa: Vec<f64>,
+    /// The file line of each sample.
+    pub lines: Vec<usize>,
+}
+
+/// All tensile tests of one file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TensileData {
+    /// The file read.
+    pub path: PathBuf,
+    /// One curve per distinct strain rate, in order of first appearance.
+    pub curves: Vec<TensileCurve>,
+    /// Line of the last data row (1 if none).
+    pub last_line: usize,
+}
+
+impl TensileData {
+    /// Number of samples over all curves.
+    pub fn points(&self) -> usize {
+        self.curves.iter().map(|c| c.time_s.len()).sum()
+    }
+}
+
+/// Equibiaxial permittivity measurements.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PermittivityData {
+    /// The file read.
+    pub path: PathBuf,
+    /// Equibiaxial stretch λ.
+    pub stretch: Vec<f64>,
+    /// Measured relative permittivity ε_r.
+    pub eps_r: Vec<f64>,
+    /// The file line of each sample.
+    pub lines: Vec<usize>,
+    /// Line of the last data row (1 if none).
+    pub last_line: usize,
+}
+
+/// A parsed CSV table: header names, the header's line, and rows with their lines.
+struct Table {
+    header: Vec<String>,
+    header_line: usize,
+    rows: Vec<(usize, csv::StringRecord)>,
+}
+
+fn csv_error(path: &Path, e: &csv::Error) -> HostError {
+    let line = e.position().map(|p| p.line() as usize);
+    let message = match e.kind() {
+        csv::ErrorKind::UnequalLengths {
+            expected_len, len, ..
+        } => format!("row has {len} fields, the header has {expected_len}"),
+        csv::ErrorKind::Io(io) => format!("cannot read: {io}"),
+        csv::ErrorKind::Utf8 { .. } => "invalid UTF-8".to_string(),
+        _ => e.to_string(),
+    };
+    HostError::input(path, line, message)
+}
+
+fn read_table(path: &Path, reader: impl Read) -> Result<Table, HostError> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .flexible(false)
+        .from_reader(reader);
+    let mut header: Option<(usize, Vec<String>)> = None;
+    let mut rows = Vec::new();
+    for rec in rdr.records() {
+        let rec = rec.map_err(|e| csv_error(path, &e))?;
+        let line = rec.position().map(|p| p.line() as usize).unwrap_or(1);
+        if header.is_none() {
+            header = Some((line, rec.iter().map(|s| s.to_string()).collect()));
+        } else {
+            rows.push((line, rec));
+        }
+    }
+    let Some((header_line, header)) = header else {
+        return Err(HostError::input(
+            path,
+            Some(1),
+            "empty file: expected a header row naming the columns",
+        ));
+    };
+    Ok(Table {
+        header,
+        header_line,
+        rows,
+    })
+}
+
+fn column(path: &Path, t: &Table, name: &str, expected: &str) -> Result<usize, HostError> {
+    find(t, name).ok_or_else(|| {
+        HostError::input(
+            path,
+            Some(t.header_line),
+            format!(
+                "missing column `{name}` (header has: {}; expected columns: {expected})",
+                t.header.join(", ")
+            ),
+        )
+    })
+}
+
+fn find(t: &Table, name: &str) -> Option<usize> {
+    t.header.iter().position(|h| h == name)
+}
+
+/// A finite number from field `idx` of a row.
+fn number(
+    path: &Path,
+    line: usize,
+    rec: &csv::StringRecord,
+    idx: usize,
+    name: &str,
+) -> Result<f64, HostError> {
+    let field = rec.get(idx).unwrap_or("");
+    let v: f64 = field.parse().map_err(|_| {
+        HostError::input(
+            path,
+            Some(line),
+            format!("column `{name}`: `{field}` is not a number"),
+        )
+    })?;
+    if !v.is_finite() {
+        return Err(HostError::input(
+            path,
+            Some(line),
+            format!("column `{name}`: {field} is not a finite number"),
+        ));
+    }
+    Ok(v)
+}
+
+const TENSILE_COLUMNS: &str = "strain_rate_per_s, time_s (or stretch), nominal_stress_pa";
+
+/// Reads tensile tests from `path`.
+pub fn read_tensile(path: &Path) -> Result<TensileData, HostError> {
+    let file = std::fs::File::open(path)
+        .map_err(|e| HostError::input(path, None, format!("cannot open: {e}")))?;
+    parse_tensile(path, file)
+}
+
+/// Parses tensile tests from `reader`; `path` names the source in errors.
+pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, HostError> {
+    let t = read_table(path, reader)?;
+    let i_rate = column(path, &t, "strain_rate_per_s", TENSILE_COLUMNS)?;
+    let i_stress = column(path, &t, "nominal_stress_pa", TENSILE_COLUMNS)?;
+    let (i_x, by_time) = match (find(&t, "time_s"), find(&t, "stretch")) {
+        (Some(i), _) => (i, true),
+        (None, Some(i)) => (i, false),
+        (None, None) => {
+            return Err(HostError::input(
+                path,
+                Some(t.header_line),
+                format!(
+                    "missing column `time_s` or `stretch` (header has: {}; expected columns: \
+                     {TENSILE_COLUMNS})",
+                    t.header.join(", ")
+                ),
+            ))
+        }
+    };
+    let x_name = if by_time { "time_s" } else { "stretch" };
+    let mut curves: Vec<TensileCurve> = Vec::new();
+    let mut last_line = t.header_line;
+    for (line, rec) in &t.rows {
+        let line = *line;
+        last_line = line;
+        let rate = number(path, line, rec, i_rate, "strain_rate_per_s")?;
+        let x = number(path, line, rec, i_x, x_name)?;
+        let s = number(path, line, rec, i_stress, "nominal_stress_pa")?;
+        if rate <= 0.0 {
+            return Err(HostError::input(
+                path,
+                Some(line),
+                format!("column `strain_rate_per_s`: {rate} must be > 0 (a stretching test)"),
+            ));
+        }
+        let time = if by_time {
+            if x < 0.0 {
+                return Err(HostError::input(
+                    path,
+                    Some(line),
+                    format!("column `time_s`: {x} must be ≥ 0 (the test starts at t = 0)"),
+                ));
+            }
+            x
+        } else {
+            if x < 1.0 {
+                return Err(HostError::input(
+                    path,
+                    Some(line),
+                    format!(
+                        "column `stretch`: {x} must be ≥ 1 (λ = exp(δ̇ t) starts at 1 and grows)"
+                    ),
+                ));
+            }
+            time_at(rate, x)
+        };
+        let curve = match curves.iter_mut().find(|c| c.strain_rate_per_s == rate) {
+            Some(c) => c,
+            None => {
+                curves.push(TensileCurve {
+                    strain_rate_per_s: rate,
+                    time_s: Vec::new(),
+                    stress_pa: Vec::new(),
+                    lines: Vec::new(),
+                });
+                curves.last_mut().expect("just pushed")
+            }
+        };
+        if let (Some(&prev), Some(&prev_line)) = (curve.time_s.last(), curve.lines.last()) {
+            if time <= prev {
+                let what = if by_time {
+                    format!("time_s = {x}")
+                } else {
+                    format!("stretch = {x}")
+                };
+                return Err(HostError::input(
+                    path,
+                    Some(line),
+                    format!(
+                        "{what} does not increase within strain rate {rate} 1/s (previous \
+                         sample of this rate at line {prev_line})"
+                    ),
+                ));
+            }
+        }
+        curve.time_s.push(time);
+        curve.stress_pa.push(s);
+        curve.lines.push(line);
+    }
+    if curves.is_empty() {
+        return Err(HostError::input(
+            path,
+            Some(t.header_line),
+            "no data rows after the header",
+        ));
+    }
+    Ok(TensileData {
+        path: path.to_path_buf(),
+        curves,
+        last_line,
+    })
+}
+
+/// Reads permittivity measurements from `path`.
+pub fn read_permittivity(path: &Path) -> Result<PermittivityData, HostError> {
+    let file = std::fs::File::open(path)
+        .map_err(|e| HostError::input(path, None, format!("cannot open: {e}")))?;
+    parse_permittivity(path, file)
+}
+
+/// Parses permittivity measurements from `reader`; `path` names the source in errors.
+pub fn parse_permittivity(path: &Path, reader: impl Read) -> Result<PermittivityData, HostError> {
+    const COLS: &str = "stretch, eps_r";
+    let t = read_table(path, reader)?;
+    let i_l = column(path, &t, "stretch", COLS)?;
+    let i_e = column(path, &t, "eps_r", COLS)?;
+    let mut d = PermittivityData {
+        path: path.to_path_buf(),
+        stretch: Vec::new(),
+        eps_r: Vec::new(),
+        lines: Vec::new(),
+        last_line: t.header_line,
+    };
+    for (line, rec) in &t.rows {
+        let line = *line;
+        d.last_line = line;
+        let l = number(path, line, rec, i_l, "stretch")?;
+        let e = number(path, line, rec, i_e, "eps_r")?;
+        if l <= 0.0 {
+            return Err(HostError::input(
+                path,
+                Some(line),
+                format!("column `stretch`: {l} must be > 0"),
+            ));
+        }
+        if e <= 0.0 {
+            return Err(HostError::input(
+                path,
+                Some(line),
+                format!("column `eps_r`: {e} must be > 0"),
+            ));
+        }
+        d.stretch.push(l);
+        d.eps_r.push(e);
+        d.lines.push(line);
+    }
+    if d.stretch.is_empty() {
+        return Err(HostError::input(
+            path,
+            Some(t.header_line),
+            "no data rows after the header",
+        ));
+    }
+    Ok(d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tensile(text: &str) -> Result<TensileData, HostError> {
+        parse_tensile(Path::new("t.csv"), text.as_bytes())
+    }
+
+    fn line_of(e: HostError) -> (Option<usize>, String) {
+        match e {
+            HostError::Input { line, message, .. } => (line, message),
+            other => panic!("not an input error: {other}"),
+        }
+    }
+
+    #[test]
+    fn groups_by_rate_and_reads_stretch() {
+        let d = tensile(
+            "strain_rate_per_s,time_s,nominal_stress_pa\n0.01,1,10\n0.02,1,20\n0.01,2,11\n",
+        )
+        .unwrap();
+        assert_eq!(d.curves.len(), 2);
+        assert_eq!(d.curves[0].time_s, vec![1.0, 2.0]);
+        assert_eq!(d.curves[0].lines, vec![2, 4]);
+        assert_eq!(d.last_line, 4);
+        let d = tensile("stretch,strain_rate_per_s,nominal_stress_pa\n2.0,0.01,5\n").unwrap();
+        assert!((d.curves[0].time_s[0] - 2.0_f64.ln() / 0.01).abs() < 1e-12);
+    }
+
+    #[test]
+    fn comments_keep_physical_line_numbers() {
+        let e =
+            tensile("# synthetic\n# more\nstrain_rate_per_s,time_s,nominal_stress_pa\n0.01,1,x\n")
+                .unwrap_err();
+        let (line, msg) = line_of(e);
+        assert_eq!(line, Some(4), "{msg}");
+    }
+
+    #[test]
+    fn errors_name_the_line() {
+        let h = "strain_rate_per_s,time_s,nominal_stress_pa\n";
+        let cases = [
+            (format!("{h}0.01,1,10\n0.01,1,11\n"), 3, "does not increase"),
+            (
+                format!("{h}0.01,1,10\n0.01,0.5,11\n"),
+                3,
+                "does not increase",
+            ),
+            (format!("{h}0.01,1,NaN\n"), 2, "finite"),
+            (format!("{h}0.01,1,abc\n"), 2, "not a number"),
+            (format!("{h}0.01,1\n"), 2, "fields"),
+            (format!("{h}-0.01,1,1\n"), 2, "> 0"),
+            (format!("{h}0.01,-1,1\n"), 2, "≥ 0"),
+            (
+                "strain_rate_per_s,time_s\n0.01,1\n".to_string(),
+                1,
+                "nominal_stress_pa",
+            ),
+            (
+                "strain_rate_per_s,nominal_stress_pa\n".to_string(),
+                1,
+                "time_s",
+            ),
+            (h.to_string(), 1, "no data"),
+            (String::new(), 1, "empty"),
+        ];
+        for (text, want, needle) in cases {
+            let (line, msg) = line_of(tensile(&text).unwrap_err());
+            assert_eq!(line, Some(want), "{text:?}: {msg}");
+            assert!(msg.contains(needle), "{text:?}: {msg}");
+        }
+    }
+
+    #[test]
+    fn permittivity_errors() {
+        let p = |s: &str| parse_permittivity(Path::new("p.csv"), s.as_bytes());
+        assert_eq!(
+            p("stretch,eps_r\n1,6.2\n2,5.9\n").unwrap().eps_r,
+            vec![6.2, 5.9]
+        );
+        let (line, _) = line_of(p("stretch,eps_r\n1,6.2\n2,inf\n").unwrap_err());
+        assert_eq!(line, Some(3));
+        let (line, msg) = line_of(p("stretch\n1\n").unwrap_err());
+        assert_eq!(line, Some(1));
+        assert!(msg.contains("eps_r"));
+        let (line, _) = line_of(p("stretch,eps_r\n0,6\n").unwrap_err());
+        assert_eq!(line, Some(2));
+    }
+}

@@ -1,0 +1,230 @@
+//! Data-versus-fit plots (plotters, SVG and PNG), as the paper's Figs. FitMechPar and
+//! FitElPar: dots for the data, lines for the fitted model.
+
+use super::data::{PermittivityData, TensileData};
+use super::mechanical::MechanicalFit;
+use super::permittivity::{eps_r, PermittivityFit};
+use super::report::Staged;
+use super::tensile::{nominal_stress, stretch_at, Tolerance};
+use crate::error::HostError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// One data set and its model curve.
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// Measured (x, y).
+    pub points: Vec<(f64, f64)>,
+    /// Model (x, y), densely sampled.
+    pub curve: Vec<(f64, f64)>,
+}
+
+/// A figure: title, axis labels, series.
+pub struct Figure {
+    /// Caption.
+    pub title: String,
+    /// x-axis label.
+    pub x_label: String,
+    /// y-axis label.
+    pub y_label: String,
+    /// The series.
+    pub series: Vec<Series>,
+    /// Where the legend goes (out of the data's way).
+    pub legend: SeriesLabelPosition,
+}
+
+/// Line and marker colours, one per series (repeating).
+const COLORS: [RGBColor; 6] = [
+    RGBColor(0, 90, 200),
+    RGBColor(200, 30, 30),
+    RGBColor(0, 140, 60),
+    RGBColor(150, 0, 150),
+    RGBColor(0, 0, 0),
+    RGBColor(200, 120, 0),
+];
+
+const SIZE: (u32, u32) = (900, 600);
+
+/// The mechanical figure: S1 [kPa] against λ, one colour per strain rate.
+pub fn mechanical_figure(fit: &MechanicalFit, data: &TensileData) -> Figure {
+    let series = data
+        .curves
+        .iter()
+        .map(|c| {
+            let rate = c.strain_rate_per_s;
+            let points = c
+                .time_s
+                .iter()
+                .zip(&c.stress_pa)
+                .map(|(&t, &s)| (stretch_at(rate, t), s / 1e3))
+                .collect();
+            let t_end = c.time_s.last().copied().unwrap_or(0.0);
+            let times: Vec<f64> = (0..=200).map(|i| t_end * i as f64 / 200.0).collect();
+            let curve = nominal_stress(
+                fit.shear_modulus_pa,
+                &fit.branches,
+                rate,
+                &times,
+                Tolerance::default(),
+            )
+            .map(|s| {
+                times
+                    .iter()
+                    .zip(s)
+                    .map(|(&t, s)| (stretch_at(rate, t), s / 1e3))
+                    .collect()
+            })
+            .unwrap_or_default();
+            Series {
+                label: format!("strain rate {rate} 1/s"),
+                points,
+                curve,
+            }
+        })
+        .collect();
+    Figure {
+        title: format!(
+            "Uniaxial tension: data (dots) and fit (lines), {} branch(es)",
+            fit.branches.len()
+        ),
+        x_label: "stretch λ".into(),
+        y_label: "nominal stress S1 [kPa]".into(),
+        series,
+        legend: SeriesLabelPosition::UpperLeft,
+    }
+}
+
+/// The permittivity figure: ε_r against the equibiaxial stretch λ.
+pub fn permittivity_figure(fit: &PermittivityFit, data: &PermittivityData) -> Figure {
+    let points: Vec<(f64, f64)> = data
+        .stretch
+        .iter()
+        .zip(&data.eps_r)
+        .map(|(&l, &e)| (l, e))
+        .collect();
+    let lo = data.stretch.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = data
+        .stretch
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let curve = (0..=200)
+        .map(|i| {
+            let l = lo + (hi - lo) * i as f64 / 200.0;
+            (l, eps_r(fit.a, fit.alpha, l))
+        })
+        .collect();
+    Figure {
+        title: "Relative permittivity at equibiaxial stretch: data (dots) and fit (line)".into(),
+        x_label: "equibiaxial stretch λ".into(),
+        y_label: "relative permittivity ε_r".into(),
+        series: vec![Series {
+            label: "eq. (varPermittivity)".into(),
+            points,
+            curve,
+        }],
+        legend: SeriesLabelPosition::UpperRight,
+    }
+}
+
+fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return 0.0..1.0;
+    }
+    let pad = if hi > lo {
+        0.04 * (hi - lo)
+    } else {
+        0.5 * lo.abs().max(1.0)
+    };
+    (lo - pad)..(hi + pad)
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(err)?;
+    let all = || {
+        fig.series
+            .iter()
+            .flat_map(|s| s.points.iter().chain(&s.curve))
+    };
+    let xr = range(all().map(|p| p.0));
+    let yr = range(all().map(|p| p.1));
+    let mut chart = ChartBuilder::on(root)
+        .caption(&fig.title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(65)
+        .build_cartesian_2d(xr, yr)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
+        .draw()
+        .map_err(err)?;
+    for (i, s) in fig.series.iter().enumerate() {
+        let color = COLORS[i % COLORS.len()];
+        chart
+            .draw_series(LineSeries::new(
+                s.curve.iter().copied(),
+                color.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(s.label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        chart
+            .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
+            .map_err(err)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(fig.legend.clone())
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+/// The two files of `--plot PATH`: PATH with extension .svg and .png (an extension .svg or
+/// .png given in PATH is replaced).
+pub fn plot_paths(path: &Path) -> (PathBuf, PathBuf) {
+    let base = match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("svg") || e.eq_ignore_ascii_case("png") => {
+            path.with_extension("")
+        }
+        _ => path.to_path_buf(),
+    };
+    let with = |ext: &str| {
+        let mut s = base.clone().into_os_string();
+        s.push(ext);
+        PathBuf::from(s)
+    };
+    (with(".svg"), with(".png"))
+}
+
+/// Renders `fig` to PATH.svg and PATH.png, staged in `out`.
+pub fn stage_plots(out: &mut Staged, path: &Path, fig: &Figure) -> Result<(), HostError> {
+    let (svg, png) = plot_paths(path);
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
+        draw(&root, fig).map_err(|e| HostError::Runtime(format!("plot {}: {e}", svg.display())))?;
+    }
+    out.bytes(&svg, text.as_bytes())?;
+    let tmp = out.create(&png, ".png")?.to_path_buf();
+    let root = BitMapBackend::new(&tmp, SIZE).into_drawing_area();
+    draw(&root, fig).map_err(|e| HostError::Runtime(format!("plot {}: {e}", png.display())))?;
+    Ok(())
+}
