@@ -6,10 +6,12 @@
 //! An index-1 ODE in y = [Q, λv_1 … λv_N] (rhs.rs): the node voltage is eliminated by solving
 //! the KCL at N exactly for the diode voltage φD at every evaluation, with the exact
 //! exponential and a Newton iteration bracketed by closed-form bounds (node.rs). The Jacobian
-//! is analytic (and diagonal). The eight energy integrals of MODEL.md §6 are quadrature states
-//! integrated by the solver with its own formula (quadrature.rs). The drive's breakpoints (the
+//! is analytic (and diagonal). The energy integrals of MODEL.md §6 are quadrature states
+//! integrated by the solver with its own formula (quadrature.rs); W_mech takes its purely
+//! mechanical terms as exact differentials of the stored energy. The drive's breakpoints (the
 //! battery ramp's kink at T/2) and the ends of every energy window are stop points; after a
-//! kink the multistep history restarts (driver.rs).
+//! kink the multistep history restarts (driver.rs). The sample times are interpolated with the
+//! solver's own dense output.
 //!
 //! Why not the DAE with the KCL as algebraic equation: the solver's Newton iteration would
 //! then move φD freely, and an iterate far forward overflows eˣ (MODEL.md §9); eliminating it
@@ -21,6 +23,13 @@
 //! `atol` × the state's natural scale: for Q the largest C(λ)|φo| of the drive over the run,
 //! for λv one. The quadrature states are in the error test with a purely absolute tolerance,
 //! `rtol` × the run's energy scale (see [`SolverOptions::quadrature_error_control`]).
+//!
+//! # Accuracy and cost (measured; the tests hold them)
+//! The paper's 201 s run (f = 1 Hz, window [200, 201] s, equibiaxial) at rtol 1e-8 takes about
+//! 52 000 BDF steps and 35–40 ms of CPU in release; at 1e-10 about 107 000 steps and
+//! 65–80 ms. Against rtol 1e-12 the per-cycle E_in, E_out, ΔE, E_C, W_mech, D_v, D_Ri are
+//! within 6e-7 at rtol 1e-8 and 2e-8 at 1e-10; D_D and D_Rs, ill-conditioned in the state
+//! (see the tests), within 5e-6 and 3e-7. The circuit identity closes to 1e-12.
 
 mod circuit;
 mod constants;
@@ -64,7 +73,8 @@ pub struct ReferenceConfig {
     /// Energy windows [start, end] in s (each inside [0, t_end]); the solver stops exactly at
     /// their ends.
     pub windows: Vec<(f64, f64)>,
-    /// Times (ascending, in [0, t_end]) at which to report the state.
+    /// Times in [0, t_end] at which to report the state (ascending; any order is accepted and
+    /// the samples come back in the order given).
     pub sample_times: Vec<f64>,
 }
 

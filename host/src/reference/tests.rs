@@ -643,22 +643,33 @@ fn runs_on_a_recorded_trace() {
 #[test]
 #[ignore]
 fn report() {
+    // This thread's CPU time in ns (Linux), so that a loaded machine does not inflate it.
+    let cpu_ns = || -> u64 {
+        std::fs::read_to_string("/proc/thread-self/schedstat")
+            .ok()
+            .and_then(|s| s.split_whitespace().next()?.parse().ok())
+            .unwrap_or(0)
+    };
     let best_of = |n: usize, f: &dyn Fn() -> ReferenceResult| {
-        let mut best = std::time::Duration::MAX;
+        let mut best = (std::time::Duration::MAX, u64::MAX);
         let mut r = None;
         for _ in 0..n {
-            let t0 = std::time::Instant::now();
+            let (t0, c0) = (std::time::Instant::now(), cpu_ns());
             r = Some(f());
-            best = best.min(t0.elapsed());
+            best.0 = best.0.min(t0.elapsed());
+            best.1 = best.1.min(cpu_ns() - c0);
         }
-        (best, r.unwrap())
+        (
+            format!("wall {:?}, cpu {:.1} ms", best.0, best.1 as f64 * 1e-6),
+            r.unwrap(),
+        )
     };
-    eprintln!("201 s paper run (VC, 1 Hz, window [200, 201]), best of 5:");
+    eprintln!("201 s paper run (1 Hz, window [200, 201]), best of 5:");
     for model in [PaperModel::Hyp, PaperModel::Vc, PaperModel::Ve] {
         let spec = paper_spec(model, DiodeLaw::NoReverse);
         for rtol in [1e-8, 1e-10] {
             let (t, r) = best_of(5, &|| paper_run(&spec, 3.0, 0.5, 1.0, rtol));
-            eprintln!("  {model:?} rtol {rtol:e}: {t:?}, {:?}", r.statistics);
+            eprintln!("  {model:?} rtol {rtol:e}: {t}, {:?}", r.statistics);
         }
     }
     eprintln!("Table CyclePerformance_amplitude (VC, f = 1 Hz, NoReverse), kJ/m3:");
