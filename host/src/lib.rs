@@ -10,6 +10,11 @@ pub mod model;
 pub mod record;
 pub mod reference;
 pub mod signal;
+// The `deg` command line (scenarios, core runner, trace replay, compare, plots).
+pub mod presets;
+pub mod scenario;
+pub mod scenario_file;
+pub mod settings;
 
 pub use deg_core as core;
 pub use error::HostError;

@@ -1,0 +1,575 @@
+//! A resolved scenario: the model ([`ModelSpec`]), the paper's cosine drive and the run
+//! settings, from the merged [`Settings`] layers. Every value is checked here, against the
+//! core's own ranges, and a bad one is reported at its origin (flag or file:line:column).
+
+use crate::error::HostError;
+use crate::model::{ModelSpec, PaperModel};
+use crate::settings::{
+    DiodeChoice, Engine, LoadingChoice, ModelChoice, Origin, PermittivityChoice, Precision,
+    Published, Settings, Sourced, StressFormChoice,
+};
+use crate::signal::CosineExcitation;
+use deg_core::{Branch, DiodeLaw, Loading, ParamError, Params, Permittivity, StressForm};
+
+/// Default load resistance Rext, Ω (the paper's tables: 0.1 GΩ).
+pub const DEFAULT_REXT_OHM: f64 = 0.1e9;
+/// Default steps per excitation period.
+pub const DEFAULT_STEPS_PER_CYCLE: u32 = 1000;
+/// Default start of the energy window for the cosine drive, s (the paper's 200 s).
+pub const DEFAULT_WINDOW_START_S: f64 = 200.0;
+/// Default core time step for a trace, s.
+pub const DEFAULT_TRACE_DT_S: f64 = 1.0e-3;
+/// Default relative tolerance of the reference solver.
+pub const DEFAULT_RTOL: f64 = 1.0e-8;
+
+/// What drives the run: the paper's cosine, or a replayed trace (which changes the defaults:
+/// dt = 1 ms, window start 0, duration = the trace's span).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DriveKind {
+    /// λ = λo − Λ cos(2π f t).
+    Cosine,
+    /// A recorded trace.
+    Trace,
+}
+
+/// Everything a run needs, resolved and checked (SI units).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// Free-text description (from the scenario file).
+    pub description: Option<String>,
+    /// The paper's numbers for this case, if the file gives them.
+    pub published: Option<Published>,
+    /// The base model.
+    pub model: ModelChoice,
+    /// The model.
+    pub spec: ModelSpec,
+    /// The cosine drive (for a trace, its battery voltage and ramp are used when the trace
+    /// has no `battery_v` column).
+    pub drive: CosineExcitation,
+    /// Core time step, s.
+    pub dt_s: f64,
+    /// Steps per excitation period, if the step was given that way.
+    pub steps_per_cycle: Option<u32>,
+    /// Start of the energy window, s.
+    pub window_start_s: f64,
+    /// Simulated time, s (`None`: to the end of the window, or of the trace).
+    pub duration_s: Option<f64>,
+    /// Which solver.
+    pub engine: Engine,
+    /// Core precision.
+    pub precision: Precision,
+    /// Reference relative tolerance.
+    pub rtol: f64,
+    /// Whether the engine was set by a flag (so commands that run both can reject it).
+    pub engine_from_flag: bool,
+}
+
+impl Scenario {
+    /// The excitation period T = 1/f, s.
+    pub fn period_s(&self) -> f64 {
+        1.0 / self.drive.frequency_hz
+    }
+
+    /// One line naming the case, e.g. for table headers and plot titles.
+    pub fn summary(&self) -> String {
+        let model = match self.model {
+            ModelChoice::Hyp => "HYP",
+            ModelChoice::Vc => "VC",
+            ModelChoice::Ve => "VE",
+        };
+        let loading = match self.spec.loading {
+            Loading::Equibiaxial => "equibiaxial",
+            Loading::Uniaxial => "uniaxial",
+        };
+        let diode = match self.spec.circuit.diode.law {
+            DiodeLaw::Shockley => "shockley",
+            DiodeLaw::NoReverse => "no-reverse",
+        };
+        format!(
+            "{model} ({} Maxwell branch{}), {loading}, λo = {}, Λ = {}, f = {} Hz, φo = {} V, Rext = {:e} Ω, diode {diode}",
+            self.spec.branches.len(),
+            if self.spec.branches.len() == 1 { "" } else { "es" },
+            self.drive.mean,
+            self.drive.amplitude,
+            self.drive.frequency_hz,
+            self.drive.battery_v,
+            self.spec.circuit.rext_ohm,
+        )
+    }
+}
+
+fn or<T: Clone>(slot: &Option<Sourced<T>>, default: T) -> Sourced<T> {
+    slot.clone()
+        .unwrap_or_else(|| Sourced::new(default, Origin::Default))
+}
+
+fn require(v: &Sourced<f64>, ok: impl Fn(f64) -> bool, expected: &str) -> Result<f64, HostError> {
+    if v.value.is_finite() && ok(v.value) {
+        Ok(v.value)
+    } else {
+        Err(v.origin.error(format!("{}: expected {expected}", v.value)))
+    }
+}
+
+/// Which of two exclusive settings wins.
+enum Either<'a, A, B> {
+    First(&'a Sourced<A>),
+    Second(&'a Sourced<B>),
+}
+
+/// The higher-ranked of two settings that exclude each other; an error if both are set in
+/// the same layer.
+fn pick<'a, A, B>(
+    a: &'a Option<Sourced<A>>,
+    b: &'a Option<Sourced<B>>,
+    names: (&str, &str),
+) -> Result<Option<Either<'a, A, B>>, HostError> {
+    use Either::{First, Second};
+    match (a, b) {
+        (Some(x), Some(y)) if x.origin.rank() == y.origin.rank() => Err(y
+            .origin
+            .error(format!("give either {} or {}, not both", names.0, names.1))),
+        (Some(x), Some(y)) => Ok(Some(if x.origin.rank() > y.origin.rank() {
+            First(x)
+        } else {
+            Second(y)
+        })),
+        (Some(x), None) => Ok(Some(First(x))),
+        (None, Some(y)) => Ok(Some(Second(y))),
+        (None, None) => Ok(None),
+    }
+}
+
+/// Resolves merged settings into a checked scenario.
+pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
+    let model = or(&s.model, ModelChoice::Vc).value;
+    let mut spec = ModelSpec::paper(match model {
+        ModelChoice::Hyp => PaperModel::Hyp,
+        ModelChoice::Vc => PaperModel::Vc,
+        ModelChoice::Ve => PaperModel::Ve,
+    });
+    spec.loading = match or(&s.loading, LoadingChoice::Equibiaxial).value {
+        LoadingChoice::Equibiaxial => Loading::Equibiaxial,
+        LoadingChoice::Uniaxial => Loading::Uniaxial,
+    };
+
+    // Circuit, material, permittivity, geometry, options: the core checks the ranges.
+    let c = &mut spec.circuit;
+    let set = |slot: &Option<Sourced<f64>>, dst: &mut f64| {
+        if let Some(v) = slot {
+            *dst = v.value;
+        }
+    };
+    set(&s.rext_ohm, &mut c.rext_ohm);
+    set(&s.rs_ohm, &mut c.rs_ohm);
+    set(&s.ri_ohm, &mut c.ri_ohm);
+    set(&s.diode_is_a, &mut c.diode.saturation_current_a);
+    set(&s.diode_n, &mut c.diode.ideality);
+    set(&s.diode_vt_v, &mut c.diode.thermal_voltage_v);
+    c.diode.law = match or(&s.diode, DiodeChoice::Shockley).value {
+        DiodeChoice::Shockley => DiodeLaw::Shockley,
+        DiodeChoice::NoReverse => DiodeLaw::NoReverse,
+    };
+    set(&s.mu_pa, &mut spec.shear_modulus_pa);
+    spec.branches = branches(s, &spec.branches)?;
+    spec.permittivity = permittivity(s, spec.permittivity)?;
+    set(&s.side_m, &mut spec.geometry.side_m);
+    set(&s.thickness_m, &mut spec.geometry.thickness_m);
+    let o = &mut spec.options;
+    if let Some(f) = &s.stress_form {
+        o.stress_form = match f.value {
+            StressFormChoice::Substituted => StressForm::Substituted,
+            StressFormChoice::Consistent => StressForm::Consistent,
+        };
+    }
+    set(&s.field_threshold_v_per_m, &mut o.field_threshold_v_per_m);
+    set(&s.cycle_hysteresis, &mut o.cycle_hysteresis);
+    set(&s.stretch_min, &mut o.stretch_min);
+    set(&s.stretch_max, &mut o.stretch_max);
+    set(&s.battery_max_v, &mut o.battery_max_v);
+    set(&s.dt_max_s, &mut o.dt_max_s);
+    validate_with_core(&spec, s)?;
+
+    // Drive.
+    let lambda_o = or(&s.lambda_o, 3.0);
+    let amplitude = or(&s.amplitude, 0.5);
+    let mean = require(&lambda_o, |x| x > 0.0, "a mean stretch > 0")?;
+    let amp = require(&amplitude, |x| x >= 0.0, "an amplitude >= 0")?;
+    let (lo, hi) = (spec.options.stretch_min, spec.options.stretch_max);
+    if kind == DriveKind::Cosine && (mean - amp < lo || mean + amp > hi) {
+        let culprit = if amplitude.origin.rank() >= lambda_o.origin.rank() {
+            &amplitude.origin
+        } else {
+            &lambda_o.origin
+        };
+        return Err(culprit.error(format!(
+            "the stretch λo ± Λ = {mean} ± {amp} leaves the accepted range [{lo}, {hi}] \
+             (options.stretch_min/stretch_max)"
+        )));
+    }
+    let frequency = require(&or(&s.frequency_hz, 1.0), |x| x > 0.0, "a frequency > 0 Hz")?;
+    let battery = or(&s.battery_v, 1000.0);
+    let bmax = spec.options.battery_max_v;
+    let battery_v = require(
+        &battery,
+        |x| x.abs() <= bmax,
+        "|φo| <= options.battery_max_v",
+    )?;
+    let ramp_s = match &s.ramp_s {
+        Some(r) => require(r, |x| x >= 0.0, "a ramp duration >= 0 s")?,
+        None => 0.5 / frequency,
+    };
+    let drive = CosineExcitation {
+        mean,
+        amplitude: amp,
+        frequency_hz: frequency,
+        battery_v,
+        ramp_s,
+    };
+
+    // Time step.
+    let dt_choice = pick(
+        &s.dt_s,
+        &s.steps_per_cycle,
+        ("dt_s (--dt)", "steps_per_cycle"),
+    )?;
+    let (dt_s, steps_per_cycle) =
+        match (dt_choice, kind) {
+            (Some(Either::First(dt)), _) => (require(dt, |x| x > 0.0, "a time step > 0 s")?, None),
+            (Some(Either::Second(n)), DriveKind::Cosine) => {
+                if n.value < 2 {
+                    return Err(n.origin.error(format!("{}: expected at least 2", n.value)));
+                }
+                (1.0 / (frequency * f64::from(n.value)), Some(n.value))
+            }
+            (Some(Either::Second(n)), DriveKind::Trace) => return Err(n.origin.error(
+                "steps per cycle need the cosine drive; give the time step dt_s (--dt) for a trace",
+            )),
+            (None, DriveKind::Cosine) => (
+                1.0 / (frequency * f64::from(DEFAULT_STEPS_PER_CYCLE)),
+                Some(DEFAULT_STEPS_PER_CYCLE),
+            ),
+            (None, DriveKind::Trace) => (DEFAULT_TRACE_DT_S, None),
+        };
+    if dt_s > spec.options.dt_max_s {
+        let origin = s
+            .dt_s
+            .as_ref()
+            .map(|d| d.origin.clone())
+            .or_else(|| s.steps_per_cycle.as_ref().map(|n| n.origin.clone()))
+            .unwrap_or(Origin::Default);
+        return Err(origin.error(format!(
+            "time step {dt_s} s exceeds options.dt_max_s = {} s (raise --dt-max or shorten the step)",
+            spec.options.dt_max_s
+        )));
+    }
+
+    let default_start = match kind {
+        DriveKind::Cosine => DEFAULT_WINDOW_START_S,
+        DriveKind::Trace => 0.0,
+    };
+    let window_start_s = require(
+        &or(&s.window_start_s, default_start),
+        |x| x >= 0.0,
+        "a window start >= 0 s",
+    )?;
+    let duration_s = match &s.duration_s {
+        Some(d) => Some(require(d, |x| x > 0.0, "a duration > 0 s")?),
+        None => None,
+    };
+    let rtol = require(
+        &or(&s.rtol, DEFAULT_RTOL),
+        |x| x > 0.0 && x <= 0.1,
+        "a relative tolerance in (0, 0.1]",
+    )?;
+    Ok(Scenario {
+        description: s.description.as_ref().map(|d| d.value.clone()),
+        published: s.published.as_ref().map(|p| p.value.clone()),
+        model,
+        spec,
+        drive,
+        dt_s,
+        steps_per_cycle,
+        window_start_s,
+        duration_s,
+        engine: or(&s.engine, Engine::Core).value,
+        precision: or(&s.precision, Precision::F64).value,
+        rtol,
+        engine_from_flag: matches!(s.engine.as_ref().map(|e| &e.origin), Some(Origin::Flag(_))),
+    })
+}
+
+/// The Maxwell branches: the model's, with β and Γ̇ replaced by the given lists. A list of
+/// one value is repeated for every branch of the other list.
+fn branches(s: &Settings, base: &[Branch<f64>]) -> Result<Vec<Branch<f64>>, HostError> {
+    let base_beta: Vec<f64> = base.iter().map(|b| b.beta).collect();
+    let base_gamma: Vec<f64> = base.iter().map(|b| b.gamma_dot_per_pa_s).collect();
+    let beta = s.beta.as_ref().map_or(&base_beta, |v| &v.value);
+    let gamma = s
+        .gamma_dot_per_pa_s
+        .as_ref()
+        .map_or(&base_gamma, |v| &v.value);
+    if beta.is_empty() != gamma.is_empty() {
+        let origin = s
+            .beta
+            .as_ref()
+            .or(s.gamma_dot_per_pa_s.as_ref())
+            .map(|v| v.origin.clone())
+            .unwrap_or(Origin::Default);
+        return Err(origin.error(
+            "give both β (--beta) and Γ̇ (--gamma-dot): the base model (HYP) has no branch to take the other from",
+        ));
+    }
+    let n = match (beta.len(), gamma.len()) {
+        (a, b) if a == b => a,
+        (a, 1) => a,
+        (1, b) => b,
+        (a, b) => {
+            let origin = [&s.beta, &s.gamma_dot_per_pa_s]
+                .into_iter()
+                .flatten()
+                .map(|v| &v.origin)
+                .max_by_key(|o| o.rank())
+                .cloned()
+                .unwrap_or(Origin::Default);
+            return Err(origin.error(format!(
+                "{a} values of β but {b} of Γ̇: give one Γ̇ per branch (or one for all)"
+            )));
+        }
+    };
+    let at = |v: &[f64], i: usize| if v.len() == 1 { v[0] } else { v[i] };
+    Ok((0..n)
+        .map(|i| Branch {
+            beta: at(beta, i),
+            gamma_dot_per_pa_s: at(gamma, i),
+        })
+        .collect())
+}
+
+/// The permittivity: the model's, a named law, a constant ε_r, or electrostrictive
+/// coefficients (which start from the quasi-static fit when the base law is constant).
+fn permittivity(s: &Settings, base: Permittivity<f64>) -> Result<Permittivity<f64>, HostError> {
+    let mut p = match &s.permittivity {
+        Some(c) => match c.value {
+            PermittivityChoice::Constant => Permittivity::paper_constant(),
+            PermittivityChoice::QuasiStatic => Permittivity::paper_quasi_static(),
+            PermittivityChoice::Khz200 => Permittivity::paper_200khz(),
+        },
+        None => base,
+    };
+    let electro = s.eps_a.is_some() || s.eps_alpha.is_some();
+    match (&s.eps_r, electro) {
+        (Some(r), true) => {
+            return Err(r.origin.error(
+                "a constant ε_r (--eps-r) and electrostrictive coefficients (--eps-a/--eps-alpha) exclude each other",
+            ))
+        }
+        (Some(r), false) => {
+            if let Some(c) = &s.permittivity {
+                if c.value != PermittivityChoice::Constant && c.origin.rank() >= r.origin.rank() {
+                    return Err(r.origin.error(
+                        "ε_r (--eps-r) sets a constant permittivity, but the permittivity law chosen is electrostrictive",
+                    ));
+                }
+            }
+            p = Permittivity::Constant { relative: r.value };
+        }
+        (None, true) => {
+            let (mut a, mut alpha) = match p {
+                Permittivity::Electrostrictive { a, alpha } => (a, alpha),
+                Permittivity::Constant { .. } => {
+                    if s.permittivity.is_some() {
+                        let o = match (&s.eps_a, &s.eps_alpha) {
+                            (Some(v), _) => v.origin.clone(),
+                            (None, Some(v)) => v.origin.clone(),
+                            (None, None) => Origin::Default,
+                        };
+                        return Err(o.error(
+                            "electrostrictive coefficients given, but the permittivity law chosen is constant",
+                        ));
+                    }
+                    match Permittivity::paper_quasi_static() {
+                        Permittivity::Electrostrictive { a, alpha } => (a, alpha),
+                        Permittivity::Constant { .. } => unreachable!("the fit is electrostrictive"),
+                    }
+                }
+            };
+            if let Some(v) = &s.eps_a {
+                a = v.value;
+            }
+            if let Some(v) = &s.eps_alpha {
+                alpha = v.value.as_slice().try_into().map_err(|_| {
+                    v.origin.error(format!(
+                        "{} values given: expected the 4 coefficients α0, α1, α2, α3",
+                        v.value.len()
+                    ))
+                })?;
+            }
+            p = Permittivity::Electrostrictive { a, alpha };
+        }
+        (None, false) => {}
+    }
+    Ok(p)
+}
+
+/// Runs the core's own parameter checks and reports a failure at the setting it came from.
+fn validate_with_core(spec: &ModelSpec, s: &Settings) -> Result<(), HostError> {
+    let mut bare = spec.clone();
+    bare.branches.clear();
+    let params: Params<f64, 0> = bare
+        .to_params()
+        .ok_or_else(|| HostError::Runtime("internal: branch count".into()))?;
+    params.validate().map_err(|e| at_setting(e, s))?;
+    for b in &spec.branches {
+        deg_core::Material::<f64, 1> {
+            shear_modulus_pa: spec.shear_modulus_pa,
+            branches: [*b],
+        }
+        .validate()
+        .map_err(|e| at_setting(e, s))?;
+    }
+    Ok(())
+}
+
+fn at_setting(e: ParamError, s: &Settings) -> HostError {
+    let f = e.field;
+    let num = |slot: &Option<Sourced<f64>>| slot.as_ref().map(|v| v.origin.clone());
+    let list = |slot: &Option<Sourced<Vec<f64>>>| slot.as_ref().map(|v| v.origin.clone());
+    let origin = match f {
+        "geometry.side_m" => num(&s.side_m),
+        "geometry.thickness_m" => num(&s.thickness_m),
+        "material.shear_modulus_pa" => num(&s.mu_pa),
+        "material.branches[].beta" => list(&s.beta),
+        "material.branches[].gamma_dot_per_pa_s" => list(&s.gamma_dot_per_pa_s),
+        "permittivity.relative" => num(&s.eps_r),
+        "permittivity.a" => num(&s.eps_a),
+        _ if f.starts_with("permittivity.alpha") => list(&s.eps_alpha),
+        "circuit.rs_ohm" => num(&s.rs_ohm),
+        "circuit.ri_ohm" => num(&s.ri_ohm),
+        "circuit.rext_ohm" => num(&s.rext_ohm),
+        "circuit.diode.saturation_current_a" => num(&s.diode_is_a),
+        "circuit.diode.ideality" => num(&s.diode_n),
+        "circuit.diode.thermal_voltage_v" => num(&s.diode_vt_v),
+        "options.field_threshold_v_per_m" => num(&s.field_threshold_v_per_m),
+        "options.cycle_hysteresis" => num(&s.cycle_hysteresis),
+        "options.stretch_min" => num(&s.stretch_min),
+        "options.stretch_max" => num(&s.stretch_max),
+        "options.battery_max_v" => num(&s.battery_max_v),
+        "options.dt_max_s" => num(&s.dt_max_s),
+        _ => None,
+    }
+    .unwrap_or(Origin::Default);
+    origin.error(format!("{} = {}: expected {}", f, e.value, e.expected))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flag<T>(v: T, name: &'static str) -> Option<Sourced<T>> {
+        Some(Sourced::new(v, Origin::Flag(name)))
+    }
+
+    #[test]
+    fn defaults_are_the_papers_case() {
+        let sc = resolve(&Settings::default(), DriveKind::Cosine).unwrap();
+        assert_eq!(sc.drive.mean, 3.0);
+        assert_eq!(sc.drive.amplitude, 0.5);
+        assert_eq!(sc.drive.frequency_hz, 1.0);
+        assert_eq!(sc.drive.ramp_s, 0.5);
+        assert_eq!(sc.spec.circuit.rext_ohm, 1e8);
+        assert!((sc.dt_s - 1e-3).abs() < 1e-18);
+        assert_eq!(sc.window_start_s, 200.0);
+        assert_eq!(sc.spec.circuit.diode.law, DiodeLaw::Shockley);
+        assert_eq!(sc.spec.branches.len(), 1);
+    }
+
+    #[test]
+    fn bad_flag_value_is_a_usage_error_naming_the_flag() {
+        let s = Settings {
+            rext_ohm: flag(-1.0, "--rext"),
+            ..Settings::default()
+        };
+        let e = resolve(&s, DriveKind::Cosine).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        assert!(e.to_string().contains("--rext"), "{e}");
+        assert!(e.to_string().contains("circuit.rext_ohm"), "{e}");
+    }
+
+    #[test]
+    fn flag_step_beats_file_steps_per_cycle() {
+        let s = Settings {
+            dt_s: flag(2e-3, "--dt"),
+            steps_per_cycle: Some(Sourced::new(
+                500,
+                Origin::File {
+                    path: "f.toml".into(),
+                    line: 1,
+                    column: 1,
+                },
+            )),
+            ..Settings::default()
+        };
+        let sc = resolve(&s, DriveKind::Cosine).unwrap();
+        assert_eq!(sc.dt_s, 2e-3);
+        assert_eq!(sc.steps_per_cycle, None);
+    }
+
+    #[test]
+    fn branch_lists_broadcast_and_mismatch() {
+        let s = Settings {
+            beta: flag(vec![1.0, 2.0], "--beta"),
+            ..Settings::default()
+        };
+        let sc = resolve(&s, DriveKind::Cosine).unwrap();
+        assert_eq!(sc.spec.branches.len(), 2);
+        assert_eq!(sc.spec.branches[1].gamma_dot_per_pa_s, 1.10174e-6);
+        let s = Settings {
+            beta: flag(vec![1.0, 2.0], "--beta"),
+            gamma_dot_per_pa_s: flag(vec![1e-6, 2e-6, 3e-6], "--gamma-dot"),
+            ..Settings::default()
+        };
+        assert!(resolve(&s, DriveKind::Cosine).is_err());
+        let s = Settings {
+            model: flag(ModelChoice::Hyp, "--model"),
+            beta: flag(vec![1.0], "--beta"),
+            ..Settings::default()
+        };
+        assert!(resolve(&s, DriveKind::Cosine).is_err());
+    }
+
+    #[test]
+    fn permittivity_choices() {
+        let s = Settings {
+            eps_r: flag(4.0, "--eps-r"),
+            model: flag(ModelChoice::Ve, "--model"),
+            ..Settings::default()
+        };
+        let sc = resolve(&s, DriveKind::Cosine).unwrap();
+        assert_eq!(
+            sc.spec.permittivity,
+            Permittivity::Constant { relative: 4.0 }
+        );
+        let s = Settings {
+            eps_alpha: flag(vec![1.0, 0.1, 0.0, 0.0], "--eps-alpha"),
+            ..Settings::default()
+        };
+        let sc = resolve(&s, DriveKind::Cosine).unwrap();
+        assert!(sc.spec.permittivity.is_electrostrictive());
+        let s = Settings {
+            eps_alpha: flag(vec![1.0, 0.1], "--eps-alpha"),
+            ..Settings::default()
+        };
+        assert!(resolve(&s, DriveKind::Cosine).is_err());
+    }
+
+    #[test]
+    fn stretch_range_is_checked() {
+        let s = Settings {
+            amplitude: flag(3.0, "--amplitude"),
+            ..Settings::default()
+        };
+        let e = resolve(&s, DriveKind::Cosine).unwrap_err();
+        assert!(e.to_string().starts_with("usage error: --amplitude"), "{e}");
+    }
+}
