@@ -11,10 +11,15 @@ pub mod record;
 pub mod reference;
 pub mod signal;
 // The `deg` command line (scenarios, core runner, trace replay, compare, plots).
+pub mod case;
+pub mod core_run;
 pub mod presets;
+pub mod progress;
 pub mod scenario;
 pub mod scenario_file;
 pub mod settings;
+pub mod simulation;
+pub mod trace;
 
 pub use deg_core as core;
 pub use error::HostError;

@@ -1,0 +1,198 @@
+//! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
+//! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
+
+use crate::error::HostError;
+use crate::scenario::{resolve, DriveKind, Scenario};
+use crate::settings::Settings;
+use crate::signal::Excitation;
+use crate::simulation::{Outcome, StepRange};
+use crate::trace::{self, Trace, TraceLimits};
+use deg_core::CycleSummary;
+use std::path::Path;
+
+/// A scenario and what drives it.
+pub struct Case {
+    /// The model and run settings.
+    pub scenario: Scenario,
+    /// The replayed trace, if any (else the scenario's cosine drive).
+    pub trace: Option<Trace>,
+}
+
+impl Case {
+    /// The scenario's cosine drive.
+    pub fn cosine(settings: &Settings) -> Result<Case, HostError> {
+        Ok(Case {
+            scenario: resolve(settings, DriveKind::Cosine)?,
+            trace: None,
+        })
+    }
+
+    /// A trace file; its values are checked against the scenario's limits, and without a
+    /// `battery_v` column the battery ramps to --battery over --ramp.
+    pub fn trace(settings: &Settings, path: &Path) -> Result<Case, HostError> {
+        let scenario = resolve(settings, DriveKind::Trace)?;
+        let o = &scenario.spec.options;
+        let limits = TraceLimits {
+            stretch_min: o.stretch_min,
+            stretch_max: o.stretch_max,
+            battery_max_v: o.battery_max_v,
+        };
+        let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
+        let trace = trace::read(path, &limits, ramp)?;
+        Ok(Case {
+            scenario,
+            trace: Some(trace),
+        })
+    }
+
+    /// λ(t) and φo(t).
+    pub fn excitation(&self) -> &dyn Excitation {
+        match &self.trace {
+            Some(t) => &t.excitation,
+            None => &self.scenario.drive,
+        }
+    }
+
+    /// The core time step, s.
+    pub fn dt_s(&self) -> f64 {
+        self.scenario.dt_s
+    }
+
+    /// The cosine drive's energy window [start, start + T] on the grid (None for a trace).
+    pub fn nominal_window(&self) -> Option<StepRange> {
+        if self.trace.is_some() {
+            return None;
+        }
+        let dt = self.dt_s();
+        let start = (self.scenario.window_start_s / dt).round() as u64;
+        let len = ((self.scenario.period_s() / dt).round() as u64).max(1);
+        Some(StepRange {
+            start,
+            end: start + len,
+        })
+    }
+
+    /// The number of steps of the run.
+    pub fn steps(&self) -> Result<u64, HostError> {
+        let dt = self.dt_s();
+        match (&self.trace, self.scenario.duration_s) {
+            (Some(t), duration) => {
+                let d = duration.unwrap_or(t.span_s);
+                if d > t.span_s * (1.0 + 1e-12) + 0.5 * dt {
+                    return Err(HostError::Usage(format!(
+                        "--duration {d} s is longer than the trace {} ({} s from its first row)",
+                        t.path.display(),
+                        t.span_s
+                    )));
+                }
+                let steps = (d / dt * (1.0 + 1e-12)).floor() as u64;
+                if steps == 0 {
+                    return Err(HostError::Usage(format!(
+                        "the run ({d} s) is shorter than one time step ({dt} s)"
+                    )));
+                }
+                Ok(steps)
+            }
+            (None, Some(d)) => Ok(((d / dt).round() as u64).max(1)),
+            (None, None) => Ok(self.nominal_window().map_or(1, |w| w.end)),
+        }
+    }
+
+    /// The energy window, checked to lie inside the run.
+    pub fn window(&self) -> Result<StepRange, HostError> {
+        let w = self
+            .nominal_window()
+            .ok_or_else(|| HostError::Runtime("internal: a trace has no nominal window".into()))?;
+        let steps = self.steps()?;
+        if w.end > steps {
+            let dt = self.dt_s();
+            let (a, b) = w.times(dt);
+            return Err(HostError::Usage(format!(
+                "the energy window [{a}, {b}] s ends after the run ({} s): lengthen --duration or lower --window-start",
+                steps as f64 * dt
+            )));
+        }
+        Ok(w)
+    }
+
+    /// The first step at or after --window-start (for a trace's cycles).
+    pub fn window_start_step(&self) -> u64 {
+        (self.scenario.window_start_s / self.dt_s()).ceil() as u64
+    }
+
+    /// A label of the drive: "cosine" or the trace's path.
+    pub fn drive_label(&self) -> String {
+        match &self.trace {
+            Some(t) => format!(
+                "trace {} ({} rows, {} s)",
+                t.path.display(),
+                t.rows,
+                crate::report::short(t.span_s)
+            ),
+            None => "cosine drive".into(),
+        }
+    }
+
+    /// Things to tell the user: the trace's warnings and the core's notable status bits.
+    pub fn warnings(&self, outcome: &Outcome) -> Vec<String> {
+        let mut w: Vec<String> = self
+            .trace
+            .as_ref()
+            .map(|t| t.warnings.clone())
+            .unwrap_or_default();
+        let o = &self.scenario.spec.options;
+        let notes: [(usize, String); 6] = [
+            (1, format!("FIELD_HIGH: the true field exceeded {:e} V/m, where the ohmic leakage model stops holding", o.field_threshold_v_per_m)),
+            (2, "WRINKLING: an in-plane nominal stress was negative (the membrane would wrinkle)".into()),
+            (3, format!("INPUT_SATURATED: an input left the core's limits (stretch [{}, {}], |φo| <= {} V, dt <= {} s) and was clamped", o.stretch_min, o.stretch_max, o.battery_max_v, o.dt_max_s)),
+            (4, "INPUT_INVALID: an input was not finite and the previous value was held".into()),
+            (5, "DIODE_NOT_CONVERGED: the diode iteration stopped above its tolerance (its best iterate was used)".into()),
+            (6, "VISCOUS_SATURATED: a viscous stretch would have changed by more than a factor 2 in one step and was limited (shorten --dt)".into()),
+        ];
+        for (bit, text) in notes {
+            let n = outcome.flag_counts[bit];
+            if n > 0 {
+                w.push(format!("{text}; in {n} of {} steps", outcome.steps));
+            }
+        }
+        w
+    }
+}
+
+/// The step ranges of the detected cycles that start at or after step `from`.
+pub fn cycle_windows(cycles: &[CycleSummary<f64>], dt_s: f64, from: u64) -> Vec<StepRange> {
+    cycles
+        .iter()
+        .map(|c| StepRange {
+            start: (c.start_s / dt_s).round() as u64,
+            end: ((c.start_s + c.duration_s) / dt_s).round() as u64,
+        })
+        .filter(|w| w.start >= from && w.end > w.start)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::settings::{Origin, Sourced};
+
+    #[test]
+    fn default_run_ends_with_the_window() {
+        let case = Case::cosine(&Settings::default()).unwrap();
+        let w = case.window().unwrap();
+        assert_eq!((w.start, w.end), (200_000, 201_000));
+        assert_eq!(case.steps().unwrap(), 201_000);
+    }
+
+    #[test]
+    fn short_duration_excludes_the_window() {
+        let s = Settings {
+            duration_s: Some(Sourced::new(10.0, Origin::Flag("--duration"))),
+            ..Settings::default()
+        };
+        let case = Case::cosine(&s).unwrap();
+        assert_eq!(case.steps().unwrap(), 10_000);
+        let e = case.window().unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+    }
+}

@@ -1,0 +1,310 @@
+//! Recorded stretch traces: a CSV file with a header row naming the columns `time_s` (s),
+//! `stretch` (λ, dimensionless) and optionally `battery_v` (φo, V), in any order; other
+//! columns are ignored (with a warning). Every value must be a finite number, time must
+//! increase strictly, the stretch must lie within the core's limits
+//! [options.stretch_min, options.stretch_max] (default [0.2, 20]) and |battery_v| within
+//! options.battery_max_v; at least 2 data rows. Errors name `file:line` (1-based, the header is
+//! line 1) and the column.
+//!
+//! Both engines see the trace through the same monotone cubic interpolant ([`Pchip`]): the core
+//! samples it at its fixed step, the reference integrates it. Time is measured from the first
+//! row (a trace whose first time is t0 runs as if it started at 0).
+
+use crate::error::HostError;
+use crate::signal::{Pchip, TraceExcitation};
+use std::path::{Path, PathBuf};
+
+/// What a trace's values must satisfy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceLimits {
+    /// Smallest accepted stretch.
+    pub stretch_min: f64,
+    /// Largest accepted stretch.
+    pub stretch_max: f64,
+    /// Largest accepted |battery voltage|, V.
+    pub battery_max_v: f64,
+}
+
+/// A validated trace.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trace {
+    /// The file it came from.
+    pub path: PathBuf,
+    /// The interpolated excitation (time shifted to start at 0).
+    pub excitation: TraceExcitation,
+    /// Number of data rows.
+    pub rows: usize,
+    /// Time of the first row in the file, s (subtracted from every time).
+    pub time_offset_s: f64,
+    /// Last time minus first time, s.
+    pub span_s: f64,
+    /// Things worth telling the user that are not errors (ignored columns).
+    pub warnings: Vec<String>,
+}
+
+const REQUIRED: [&str; 2] = ["time_s", "stretch"];
+const OPTIONAL: &str = "battery_v";
+
+/// Reads and validates `path`. Without a `battery_v` column the battery follows `ramp`
+/// = (φo in V, ramp duration in s).
+pub fn read(path: &Path, limits: &TraceLimits, ramp: (f64, f64)) -> Result<Trace, HostError> {
+    let bytes = std::fs::read(path).map_err(|e| HostError::Input {
+        path: path.to_path_buf(),
+        line: None,
+        column: None,
+        message: format!("cannot read the trace: {e}"),
+    })?;
+    parse(path, &bytes, limits, ramp)
+}
+
+/// Validates trace CSV text (`path` is used in error messages only).
+pub fn parse(
+    path: &Path,
+    bytes: &[u8],
+    limits: &TraceLimits,
+    ramp: (f64, f64),
+) -> Result<Trace, HostError> {
+    let err = |line: usize, message: String| HostError::input(path, Some(line), message);
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(bytes);
+    let header = reader
+        .headers()
+        .map_err(|e| err(1, format!("cannot read the header row: {e}")))?
+        .clone();
+    let expected = "a header row `time_s,stretch` with an optional `battery_v` column";
+    if header.iter().all(str::is_empty) {
+        return Err(err(1, format!("the file is empty: expected {expected}")));
+    }
+    let find = |name: &str| -> Result<Option<usize>, HostError> {
+        let hits: Vec<usize> = (0..header.len()).filter(|&i| &header[i] == name).collect();
+        match hits.as_slice() {
+            [] => Ok(None),
+            [i] => Ok(Some(*i)),
+            _ => Err(err(
+                1,
+                format!("column `{name}` appears {} times", hits.len()),
+            )),
+        }
+    };
+    let mut required = [0usize; 2];
+    for (slot, name) in required.iter_mut().zip(REQUIRED) {
+        *slot = find(name)?.ok_or_else(|| {
+            let found: Vec<&str> = header.iter().collect();
+            err(
+                1,
+                format!(
+                    "missing column `{name}` (the header has: {}); expected {expected}",
+                    found.join(", ")
+                ),
+            )
+        })?;
+    }
+    let [time_col, stretch_col] = required;
+    let battery_col = find(OPTIONAL)?;
+    let ignored: Vec<&str> = header
+        .iter()
+        .filter(|h| !REQUIRED.contains(h) && *h != OPTIONAL)
+        .collect();
+    let mut warnings = Vec::new();
+    if !ignored.is_empty() {
+        warnings.push(format!(
+            "{}: ignoring column(s) {} (a trace uses time_s, stretch, battery_v)",
+            path.display(),
+            ignored.join(", ")
+        ));
+    }
+
+    let mut time = Vec::new();
+    let mut stretch = Vec::new();
+    let mut battery = Vec::new();
+    let mut record = csv::StringRecord::new();
+    let mut last_line = 1;
+    loop {
+        let more = reader.read_record(&mut record).map_err(|e| {
+            let line = e.position().map_or(last_line + 1, |p| p.line() as usize);
+            err(line, format!("unreadable row: {e}"))
+        })?;
+        if !more {
+            break;
+        }
+        let line = record
+            .position()
+            .map_or(last_line + 1, |p| p.line() as usize);
+        last_line = line;
+        if record.len() == 1 && record[0].is_empty() {
+            continue; // a blank line
+        }
+        if record.len() != header.len() {
+            return Err(err(
+                line,
+                format!(
+                    "{} fields, but the header names {}: expected one value per column ({})",
+                    record.len(),
+                    header.len(),
+                    header.iter().collect::<Vec<_>>().join(",")
+                ),
+            ));
+        }
+        let value = |col: usize, name: &str, unit: &str| -> Result<f64, HostError> {
+            let text = &record[col];
+            let v: f64 = text.parse().map_err(|_| {
+                err(
+                    line,
+                    format!("column `{name}`: `{text}` is not a number (expected {unit})"),
+                )
+            })?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(err(
+                    line,
+                    format!("column `{name}`: `{text}` is not finite (expected {unit})"),
+                ))
+            }
+        };
+        let t = value(time_col, "time_s", "a time in s")?;
+        if let Some(&prev) = time.last() {
+            if t <= prev {
+                return Err(err(
+                    line,
+                    format!(
+                        "column `time_s`: {t} s is not after the previous row's {prev} s \
+                         (time must increase strictly)"
+                    ),
+                ));
+            }
+        }
+        let l = value(stretch_col, "stretch", "a stretch λ > 0")?;
+        if l <= 0.0 {
+            return Err(err(
+                line,
+                format!("column `stretch`: {l} is not > 0 (a stretch is positive)"),
+            ));
+        }
+        if l < limits.stretch_min || l > limits.stretch_max {
+            return Err(err(
+                line,
+                format!(
+                    "column `stretch`: {l} is outside the core's limits [{}, {}] \
+                     (options.stretch_min/stretch_max, flags --stretch-min/--stretch-max)",
+                    limits.stretch_min, limits.stretch_max
+                ),
+            ));
+        }
+        if let Some(col) = battery_col {
+            let b = value(col, "battery_v", "a voltage in V")?;
+            if b.abs() > limits.battery_max_v {
+                return Err(err(
+                    line,
+                    format!(
+                        "column `battery_v`: |{b}| V exceeds options.battery_max_v = {} V (flag --battery-max)",
+                        limits.battery_max_v
+                    ),
+                ));
+            }
+            battery.push(b);
+        }
+        time.push(t);
+        stretch.push(l);
+    }
+    if time.len() < 2 {
+        return Err(HostError::input(
+            path,
+            None,
+            format!(
+                "{} data row(s): a trace needs at least 2 (after the header {})",
+                time.len(),
+                REQUIRED.join(",")
+            ),
+        ));
+    }
+    let t0 = time[0];
+    let span_s = time[time.len() - 1] - t0;
+    let shifted: Vec<f64> = time.iter().map(|t| t - t0).collect();
+    let rows = shifted.len();
+    let excitation = TraceExcitation {
+        stretch: Pchip::new(shifted.clone(), stretch),
+        battery: battery_col.map(|_| Pchip::new(shifted, battery)),
+        ramp,
+    };
+    Ok(Trace {
+        path: path.to_path_buf(),
+        excitation,
+        rows,
+        time_offset_s: t0,
+        span_s,
+        warnings,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::signal::Excitation;
+
+    const LIMITS: TraceLimits = TraceLimits {
+        stretch_min: 0.2,
+        stretch_max: 20.0,
+        battery_max_v: 1e5,
+    };
+
+    fn parse_str(text: &str) -> Result<Trace, HostError> {
+        parse(Path::new("t.csv"), text.as_bytes(), &LIMITS, (1000.0, 0.5))
+    }
+
+    fn message(text: &str) -> String {
+        parse_str(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn reads_a_trace_with_battery() {
+        let t =
+            parse_str("time_s,stretch,battery_v\n1.0,2.5,0\n1.5,3.0,500\n2.0,3.5,1000\n").unwrap();
+        assert_eq!(t.rows, 3);
+        assert_eq!(t.time_offset_s, 1.0);
+        assert_eq!(t.span_s, 1.0);
+        assert_eq!(t.excitation.stretch(0.5), 3.0);
+        assert_eq!(t.excitation.battery_v(1.0), 1000.0);
+    }
+
+    #[test]
+    fn columns_in_any_order_and_extra_ones_warned() {
+        let t = parse_str("note,stretch,time_s\na,2.5,0\nb,2.6,1\n").unwrap();
+        assert_eq!(t.excitation.battery, None);
+        assert_eq!(t.warnings.len(), 1);
+    }
+
+    #[test]
+    fn nan_is_reported_at_its_line_and_column() {
+        let m = message("time_s,stretch\n0,2.5\n0.1,2.6\n0.2,2.7\n0.3,NaN\n");
+        assert!(m.starts_with("t.csv:5: column `stretch`"), "{m}");
+    }
+
+    #[test]
+    fn non_increasing_time() {
+        let m = message("time_s,stretch\n0,2.5\n0.1,2.6\n0.1,2.7\n");
+        assert!(m.starts_with("t.csv:4: column `time_s`"), "{m}");
+        assert!(m.contains("increase strictly"), "{m}");
+    }
+
+    #[test]
+    fn missing_column_and_too_few_rows() {
+        let m = message("time_s,lambda\n0,2.5\n1,2.6\n");
+        assert!(m.starts_with("t.csv:1: missing column `stretch`"), "{m}");
+        let m = message("time_s,stretch\n0,2.5\n");
+        assert!(m.contains("at least 2"), "{m}");
+        let m = message("");
+        assert!(m.contains("empty"), "{m}");
+    }
+
+    #[test]
+    fn limits_and_field_counts() {
+        assert!(message("time_s,stretch\n0,2.5\n1,-1\n").starts_with("t.csv:3:"));
+        assert!(message("time_s,stretch\n0,2.5\n1,25\n").contains("outside the core's limits"));
+        assert!(message("time_s,stretch\n0,2.5\n1\n").starts_with("t.csv:3: 1 fields"));
+        assert!(message("time_s,stretch\n0,abc\n1,2\n").contains("`abc` is not a number"));
+    }
+}
