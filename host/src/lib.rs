@@ -11,14 +11,19 @@ pub mod record;
 pub mod reference;
 pub mod signal;
 // The `deg` command line (scenarios, core runner, trace replay, compare, plots).
+pub mod atomic_write;
 pub mod case;
+pub mod compare;
 pub mod core_run;
+pub mod plot;
 pub mod presets;
 pub mod progress;
+pub mod report;
 pub mod scenario;
 pub mod scenario_file;
 pub mod settings;
 pub mod simulation;
+pub mod timeseries;
 pub mod trace;
 
 pub use deg_core as core;
