@@ -13,6 +13,7 @@ pub mod signal;
 // The `deg` command line (scenarios, core runner, trace replay, compare, plots).
 pub mod atomic_write;
 pub mod case;
+pub mod cli;
 pub mod compare;
 pub mod core_run;
 pub mod plot;

@@ -1,5 +1,4 @@
-//! The `deg` command (being built: see the host issue).
+//! The `deg` command: see `deg --help` and docs/cli.md.
 fn main() {
-    eprintln!("deg: no commands yet");
-    std::process::exit(2);
+    std::process::exit(deg_host::cli::main());
 }

@@ -1,0 +1,237 @@
+//! `deg compare [TRACE.csv]`: the core against the reference on the same case.
+
+use super::args::{si_number, ScenarioArgs};
+use super::replay::detect_cycles;
+use super::run::{draw_plots, engine_label};
+use super::{emit, json_text, print_warnings, Format};
+use crate::case::{cycle_windows, Case};
+use crate::compare::{compare, Comparison};
+use crate::core_run;
+use crate::error::HostError;
+use crate::plot::Series;
+use crate::progress::Progress;
+use crate::record::Sample;
+use crate::report::{format_metric, short, KEYS, LABELS};
+use crate::simulation::{self, Grid, Request, StepRange};
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+const AFTER: &str = "Per cycle: |core − ref|/|ref| of every energy and of η (an energy whose \
+reference value is below 1e-9 of the cycle's |E_in| + |E_out| + |W_mech|, such as D_v of HYP, is \
+divided by that floor). Waveforms: max|core − ref| / max|ref| of φC, Q and S1 over the compared \
+interval, at every core step. The case is the scenario's window [--window-start, + 1/f], or for a \
+trace every cycle the core's detector finds after --window-start (errors: the largest over the \
+cycles). `--format json` prints {\"cycle\": {e_in, …, eta}, \"waveform\": {phi_c, charge, \
+stress_1}, \"max_rel_err\": x}.
+
+Examples:
+  deg compare --window-start 10                     VC, 1 Hz, cycle [10, 11] s
+  deg compare --preset cycle-ve-1hz --max-rel-err 1e-3
+  deg compare data/sample-trace.csv --format json
+  deg compare --precision f32 --plot cmp/";
+
+/// Arguments of `deg compare`.
+#[derive(Args, Debug)]
+#[command(after_help = AFTER)]
+pub struct CompareArgs {
+    /// Compare on this trace (CSV: time_s, stretch[, battery_v]) instead of the cosine drive.
+    #[arg(value_name = "TRACE.csv")]
+    pub trace: Option<PathBuf>,
+    /// The scenario (--engine does not apply: both run).
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Report format.
+    #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
+    pub format: Format,
+    /// Write the report to this file (atomically) instead of stdout.
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<PathBuf>,
+    /// Overlay core and reference (time series over the compared interval, loops of its last
+    /// cycle), SVG and PNG, into DIR/ or as PREFIX-NAME.
+    #[arg(long, value_name = "DIR_OR_PREFIX", help_heading = "Output")]
+    pub plot: Option<PathBuf>,
+    /// Exit with status 1 if the largest relative error exceeds this [–] (the report is
+    /// printed first).
+    #[arg(long, value_name = "X", value_parser = si_number, help_heading = "Output")]
+    pub max_rel_err: Option<f64>,
+}
+
+/// Runs `deg compare`.
+pub fn execute(a: &CompareArgs) -> Result<(), HostError> {
+    let settings = a.scenario.settings()?;
+    let case = match &a.trace {
+        Some(path) => Case::trace(&settings, path)?,
+        None => Case::cosine(&settings)?,
+    };
+    let sc = &case.scenario;
+    if sc.engine_from_flag {
+        return Err(HostError::Usage(
+            "--engine: deg compare runs both the core and the reference".into(),
+        ));
+    }
+    let steps = case.steps()?;
+    let dt = case.dt_s();
+    let progress = Progress::stderr();
+    let windows: Vec<StepRange> = if case.trace.is_some() {
+        let cycles = detect_cycles(&case, steps, &progress)?;
+        cycle_windows(&cycles, dt, case.window_start_step())
+    } else {
+        vec![case.window()?]
+    };
+    let (Some(first), Some(last)) = (windows.first(), windows.last()) else {
+        return Err(HostError::Runtime(format!(
+            "no complete cycle detected after {} s: nothing to compare (a cycle runs from one minimum of λ to the next; hysteresis {})",
+            sc.window_start_s, sc.spec.options.cycle_hysteresis
+        )));
+    };
+    let interval = Grid {
+        start: first.start,
+        end: last.end,
+        every: 1,
+    };
+    let request = Request {
+        spec: &sc.spec,
+        excitation: case.excitation(),
+        dt_s: dt,
+        steps,
+        windows: windows.clone(),
+        grids: vec![interval],
+        cycles: false,
+    };
+    let core = core_run::run(&request, sc.precision, &progress)?;
+    print_warnings(&case, &core);
+    let reference = simulation::run_reference(&request, sc.rtol, &progress)?;
+    let windows_s: Vec<(f64, f64)> = windows.iter().map(|w| w.times(dt)).collect();
+    let cmp = compare(
+        &windows_s,
+        &core.windows,
+        &reference.windows,
+        &core.samples[0],
+        &reference.samples[0],
+        sc.spec.volume_m3(),
+    )?;
+    if let Some(target) = &a.plot {
+        let (t0, t1) = last.times(dt);
+        let in_last = |v: &[Sample]| -> Vec<Sample> {
+            v.iter()
+                .filter(|s| s.t >= t0 - 0.5 * dt && s.t <= t1 + 0.5 * dt)
+                .cloned()
+                .collect()
+        };
+        let (core_loop, ref_loop) = (in_last(&core.samples[0]), in_last(&reference.samples[0]));
+        let core_label = engine_label(&case);
+        draw_plots(
+            target,
+            &case,
+            &[
+                Series {
+                    label: &core_label,
+                    samples: &core.samples[0],
+                },
+                Series {
+                    label: "reference",
+                    samples: &reference.samples[0],
+                },
+            ],
+            &[
+                Series {
+                    label: &core_label,
+                    samples: &core_loop,
+                },
+                Series {
+                    label: "reference",
+                    samples: &ref_loop,
+                },
+            ],
+        )?;
+    }
+    let text = match a.format {
+        Format::Json => json_text(&cmp)?,
+        Format::Csv => csv(&cmp),
+        Format::Table => table(&case, &cmp, reference.steps),
+    };
+    emit(a.out.as_deref(), &text)?;
+    if let Some(limit) = a.max_rel_err {
+        if cmp.max_rel_err.is_nan() || cmp.max_rel_err > limit {
+            return Err(HostError::Runtime(format!(
+                "the largest relative error {:.3e} exceeds --max-rel-err {limit:e}",
+                cmp.max_rel_err
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn csv(cmp: &Comparison) -> String {
+    let mut s = String::from("group,quantity,rel_err\n");
+    for (k, v) in KEYS.iter().zip(cmp.cycle.values()) {
+        let _ = writeln!(s, "cycle,{k},{v}");
+    }
+    let w = &cmp.waveform;
+    for (k, v) in [
+        ("phi_c", w.phi_c),
+        ("charge", w.charge),
+        ("stress_1", w.stress_1),
+    ] {
+        let _ = writeln!(s, "waveform,{k},{v}");
+    }
+    let _ = writeln!(s, "max,max_rel_err,{}", cmp.max_rel_err);
+    s
+}
+
+fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
+    let sc = &case.scenario;
+    let mut s = String::new();
+    let n = cmp.cycles.len();
+    let (t0, t1) = match (cmp.cycles.first(), cmp.cycles.last()) {
+        (Some(f), Some(l)) => (f.window_s.0, l.window_s.1),
+        _ => (0.0, 0.0),
+    };
+    let _ = writeln!(s, "model      {}", sc.summary());
+    let _ = writeln!(s, "drive      {}", case.drive_label());
+    let _ = writeln!(
+        s,
+        "engines    {} (dt = {} s) against the reference (rtol = {:e}, {reference_steps} steps)",
+        engine_label(case),
+        short(sc.dt_s),
+        sc.rtol
+    );
+    let (t0, t1) = (short(t0), short(t1));
+    let _ = writeln!(s, "compared   {n} cycle(s) in [{t0}, {t1}] s\n");
+    let _ = writeln!(
+        s,
+        "{:<8} {:<6} {:>12} {:>12} {:>10}",
+        "quantity", "unit", "core", "reference", "rel. error"
+    );
+    let values = |c: &crate::report::CycleMetrics| c.values();
+    for (i, ((symbol, _, unit), err)) in LABELS.iter().zip(cmp.cycle.values()).enumerate() {
+        // The cycle where this quantity's error is largest.
+        let worst = cmp
+            .cycles
+            .iter()
+            .max_by(|a, b| a.rel_err.values()[i].total_cmp(&b.rel_err.values()[i]));
+        let (c, r) = worst.map_or((f64::NAN, f64::NAN), |w| {
+            (values(&w.core)[i], values(&w.reference)[i])
+        });
+        let _ = writeln!(
+            s,
+            "{symbol:<8} {unit:<6} {:>12} {:>12} {err:>10.2e}",
+            format_metric(i, c),
+            format_metric(i, r)
+        );
+    }
+    let w = &cmp.waveform;
+    let _ = writeln!(
+        s,
+        "\nwaveforms: max|core − ref| / max|ref| over [{t0}, {t1}] s"
+    );
+    for (name, v) in [("φC", w.phi_c), ("Q", w.charge), ("S1", w.stress_1)] {
+        let _ = writeln!(s, "{name:<8} {v:>10.2e}");
+    }
+    if n > 1 {
+        let _ = writeln!(s, "\n(energy errors: the largest over the {n} cycles)");
+    }
+    let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
+    s
+}

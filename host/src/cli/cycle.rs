@@ -1,0 +1,210 @@
+//! `deg cycle`: the energies of the window [--window-start, --window-start + 1/f].
+
+use super::args::ScenarioArgs;
+use super::{emit, json_text, print_warnings, Format};
+use crate::case::Case;
+use crate::error::HostError;
+use crate::progress::Progress;
+use crate::record::Sample;
+use crate::report::{format_metric, metrics_csv, short, CycleMetrics, KEYS, LABELS};
+use crate::settings::{Engine, Published};
+use crate::simulation::{self, Grid, Request};
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+const AFTER: &str = "Energies are per reference volume V0 = L0²H0, in kJ/m³ (the paper's unit); \
+η = ΔE/(E_in + W_mech) is a fraction in JSON and CSV, in % in the table. `--format json` prints \
+one object with the keys e_in, e_out, delta_e, e_c, d_diode, d_rs, d_ri, d_viscous, w_mech, eta.
+
+Examples:
+  deg cycle                                   VC, 1 Hz, window [200, 201] s
+  deg cycle --preset cycle-ve-0.1hz           a row of the paper's table, with its numbers
+  deg cycle --model hyp --rext 1G --format json
+  deg cycle --window-start 1000 --duration 1001   a viscously stabilised cycle";
+
+/// Arguments of `deg cycle`.
+#[derive(Args, Debug)]
+#[command(after_help = AFTER)]
+pub struct CycleArgs {
+    /// The scenario.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Report format.
+    #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
+    pub format: Format,
+    /// Write the report to this file (atomically) instead of stdout.
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<PathBuf>,
+}
+
+/// Extremes over the window's samples.
+struct Extremes {
+    min_s1: f64,
+    min_s2: f64,
+    max_field: f64,
+}
+
+fn extremes(samples: &[Sample], thickness_m: f64, loading: deg_core::Loading) -> Extremes {
+    let mut e = Extremes {
+        min_s1: f64::INFINITY,
+        min_s2: f64::INFINITY,
+        max_field: 0.0,
+    };
+    for s in samples {
+        e.min_s1 = e.min_s1.min(s.stress_1_pa);
+        e.min_s2 = e.min_s2.min(s.stress_2_pa);
+        let inv_l3 = match loading {
+            deg_core::Loading::Equibiaxial => s.stretch * s.stretch,
+            deg_core::Loading::Uniaxial => s.stretch.sqrt(),
+        };
+        e.max_field = e.max_field.max((s.phi_c_v / thickness_m * inv_l3).abs());
+    }
+    e
+}
+
+fn published_value(p: &Published, index: usize) -> Option<f64> {
+    match KEYS[index] {
+        "e_in" => p.e_in,
+        "e_out" => p.e_out,
+        "delta_e" => p.delta_e,
+        "w_mech" => p.w_mech,
+        "eta" => p.eta,
+        _ => None,
+    }
+}
+
+/// Runs `deg cycle`.
+pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
+    let case = Case::cosine(&a.scenario.settings()?)?;
+    let window = case.window()?;
+    let steps = case.steps()?;
+    let sc = &case.scenario;
+    let request = Request {
+        spec: &sc.spec,
+        excitation: case.excitation(),
+        dt_s: case.dt_s(),
+        steps,
+        windows: vec![window],
+        grids: vec![Grid {
+            start: window.start,
+            end: window.end,
+            every: 1,
+        }],
+        cycles: false,
+    };
+    let outcome = simulation::run(
+        &request,
+        sc.engine,
+        sc.precision,
+        sc.rtol,
+        &Progress::stderr(),
+    )?;
+    print_warnings(&case, &outcome);
+    let metrics = CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3());
+    let text = match a.format {
+        Format::Json => json_text(&metrics)?,
+        Format::Csv => metrics_csv(&metrics),
+        Format::Table => {
+            let ext = extremes(
+                &outcome.samples[0],
+                sc.spec.geometry.thickness_m,
+                sc.spec.loading,
+            );
+            table(&case, window.times(case.dt_s()), steps, &metrics, &ext)
+        }
+    };
+    emit(a.out.as_deref(), &text)
+}
+
+fn table(
+    case: &Case,
+    (t0, t1): (f64, f64),
+    steps: u64,
+    m: &CycleMetrics,
+    ext: &Extremes,
+) -> String {
+    let sc = &case.scenario;
+    let mut s = String::new();
+    if let Some(d) = &sc.description {
+        let _ = writeln!(s, "{d}");
+    }
+    let _ = writeln!(s, "model   {}", sc.summary());
+    let engine = match sc.engine {
+        Engine::Core => format!(
+            "core {:?}, dt = {} s{}, {steps} steps",
+            sc.precision,
+            sc.dt_s,
+            sc.steps_per_cycle
+                .map_or(String::new(), |n| format!(" ({n} per cycle)"))
+        )
+        .replace("F64", "f64")
+        .replace("F32", "f32"),
+        Engine::Reference => format!(
+            "reference, rtol = {:e}, sampled every {} s",
+            sc.rtol, sc.dt_s
+        ),
+    };
+    let _ = writeln!(s, "engine  {engine}");
+    let _ = writeln!(s, "window  [{}, {}] s", short(t0), short(t1));
+    let _ = writeln!(s);
+    let published = sc.published.as_ref();
+    let has_paper = published.is_some_and(|p| (0..10).any(|i| published_value(p, i).is_some()));
+    let _ = write!(
+        s,
+        "{:<8} {:<28} {:>10}  {:<6}",
+        "quantity", "", "value", "unit"
+    );
+    if has_paper {
+        let _ = write!(s, " {:>9}", "paper");
+    }
+    s.push('\n');
+    for (i, ((symbol, meaning, unit), v)) in LABELS.iter().zip(m.values()).enumerate() {
+        let _ = write!(
+            s,
+            "{symbol:<8} {meaning:<28} {:>10}  {unit:<6}",
+            format_metric(i, v)
+        );
+        if let Some(p) = published.and_then(|p| published_value(p, i)) {
+            let _ = write!(
+                s,
+                " {:>9}",
+                if i == 9 {
+                    format!("{:.2}", p * 100.0)
+                } else {
+                    format!("{p}")
+                }
+            );
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s);
+    let _ = writeln!(
+        s,
+        "circuit balance ΔE − (E_C − D_D − D_Rs − D_Ri) = {:.3e} kJ/m³",
+        m.circuit_imbalance()
+    );
+    let _ = writeln!(
+        s,
+        "min S1 = {:.4} kPa, min S2 = {:.4} kPa over the window{}",
+        ext.min_s1 * 1e-3,
+        ext.min_s2 * 1e-3,
+        if ext.min_s1.min(ext.min_s2) < 0.0 {
+            " (negative: wrinkling)"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(s, "max |true field| = {:.4} MV/m", ext.max_field * 1e-6);
+    if let Some(l) = published.and_then(|p| p.lambda_max) {
+        let _ = writeln!(
+            s,
+            "paper: Λmax = {l} (the largest Λ with S1 >= 0 over a stabilised cycle); this run: Λ = {}",
+            sc.drive.amplitude
+        );
+    }
+    if let Some(src) = published.and_then(|p| p.source.as_ref()) {
+        let _ = writeln!(s, "paper values: {src}, Bortot et al. 2016");
+    }
+    s
+}

@@ -1,0 +1,164 @@
+//! The `deg` command line: `run`, `cycle`, `replay`, `compare`, `presets`, `calibrate`.
+//!
+//! Exit status: 0 success; 2 usage errors (bad flags or values, clap's own errors included);
+//! 1 failures at run time (bad file content, solver failure, `compare --max-rel-err` exceeded).
+
+pub mod args;
+pub mod compare;
+pub mod cycle;
+pub mod presets;
+pub mod replay;
+pub mod run;
+
+use crate::atomic_write;
+use crate::case::Case;
+use crate::error::HostError;
+use crate::simulation::Outcome;
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+const ABOUT: &str = "A soft dielectric elastomer generator in its harvesting circuit \
+(Bortot, Denzer, Menzel & Gei, IJSS 2016): simulate, replay traces, compare the fixed-step \
+core with the reference solver.";
+
+const LONG_ABOUT: &str = "A soft dielectric elastomer generator in its harvesting circuit \
+(Bortot, Denzer, Menzel & Gei, IJSS 2016): simulate, replay traces, compare the fixed-step \
+core with the reference solver.
+
+Units are SI on input and in time series (s, Hz, V, A, C, F, Ω, Pa, m); energies are reported \
+per reference volume V0 in kJ/m³, as in the paper, and η as a fraction (JSON, CSV) or in % \
+(tables). Numbers on the command line accept SI prefixes: 100M, 0.1G, 70k, 25m, 0.1u.
+
+Defaults are the paper's case: model VC, λ = 3 − 0.5 cos(2π·1 Hz·t), battery 1 kV reached by a \
+ramp over T/2, Rext = 0.1 GΩ, equibiaxial, 1000 core steps per cycle, energy window \
+[200, 201] s, Shockley diode (the physical law; --diode no-reverse reproduces the paper's \
+tables, see MODEL.md §4).
+
+Settings are layered: built-in defaults ← --preset ← --scenario FILE ← flags.";
+
+const EXAMPLES: &str = "Examples:
+  deg cycle                                  the paper's VC case, 1 Hz, window [200, 201] s
+  deg cycle --preset cycle-vc-1hz            Table CyclePerformance_Hyperelasticity, VC row
+  deg cycle --model ve --frequency 0.1 --format json
+  deg run --duration 5 --every 10 --out run.csv --plot plots/
+  deg replay data/sample-trace.csv --out replay.csv
+  deg compare --window-start 10 --max-rel-err 1e-3
+  deg presets
+
+Exit status: 0 success, 2 usage error, 1 failure at run time.
+Documentation: docs/cli.md";
+
+/// The `deg` command.
+#[derive(Debug, Parser)]
+#[command(name = "deg", version, about = ABOUT, long_about = LONG_ABOUT, after_help = EXAMPLES)]
+pub struct Cli {
+    /// Do not print warnings (status bits such as FIELD_HIGH, ignored trace columns) or the
+    /// names of the plot files written.
+    #[arg(short, long, global = true)]
+    pub quiet: bool,
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Simulate and write the time series as CSV (t, λ, φo, φC, v_N, Q, C, currents, S1, S2,
+    /// λv, flags); optionally plot it.
+    Run(run::RunArgs),
+    /// The energies of one cycle, the window [--window-start, + 1/f], in kJ/m³ and η.
+    Cycle(cycle::CycleArgs),
+    /// Replay a recorded stretch trace (CSV): time series and the detected cycles.
+    Replay(replay::ReplayArgs),
+    /// Run the core and the reference on the same case and report their differences.
+    Compare(compare::CompareArgs),
+    /// List the built-in scenarios (the paper's cases) for --preset.
+    Presets,
+    /// Fit material parameters to test data.
+    Calibrate {
+        /// What to fit.
+        #[command(subcommand)]
+        command: crate::calibrate::CalibrateCommand,
+    },
+}
+
+/// How a report is printed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Aligned text with units.
+    Table,
+    /// Comma-separated values with a header row.
+    Csv,
+    /// JSON.
+    Json,
+}
+
+/// Parses the command line, runs it and returns the exit status (clap exits by itself,
+/// with status 2, on a usage error it detects, and 0 for --help and --version).
+pub fn main() -> i32 {
+    let cli = Cli::parse();
+    QUIET.store(cli.quiet, Ordering::Relaxed);
+    match execute(&cli.command) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("deg: {e}");
+            if e.exit_code() == 2 {
+                eprintln!("For more information, try '--help'.");
+            }
+            e.exit_code()
+        }
+    }
+}
+
+/// Runs one subcommand.
+pub fn execute(command: &Command) -> Result<(), HostError> {
+    match command {
+        Command::Run(a) => run::execute(a),
+        Command::Cycle(a) => cycle::execute(a),
+        Command::Replay(a) => replay::execute(a),
+        Command::Compare(a) => compare::execute(a),
+        Command::Presets => presets::execute(),
+        Command::Calibrate { command } => crate::calibrate::run(command),
+    }
+}
+
+static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// Prints a note to stderr unless --quiet.
+pub fn note(text: &str) {
+    if !QUIET.load(Ordering::Relaxed) {
+        eprintln!("deg: {text}");
+    }
+}
+
+/// Prints the case's warnings to stderr (unless --quiet).
+pub fn print_warnings(case: &Case, outcome: &Outcome) {
+    for w in case.warnings(outcome) {
+        note(&format!("warning: {w}"));
+    }
+}
+
+/// Writes a report to `out` (atomically) or stdout.
+pub fn emit(out: Option<&Path>, text: &str) -> Result<(), HostError> {
+    atomic_write::write_output(out, |w| w.write_all(text.as_bytes()))
+}
+
+/// Formats a JSON value with a trailing newline.
+pub fn json_text<T: serde::Serialize>(value: &T) -> Result<String, HostError> {
+    serde_json::to_string_pretty(value)
+        .map(|s| s + "\n")
+        .map_err(|e| HostError::Runtime(format!("cannot format JSON: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}

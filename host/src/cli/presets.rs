@@ -1,0 +1,16 @@
+//! `deg presets`: the built-in scenarios (the paper's cases).
+
+use crate::error::HostError;
+use crate::presets;
+
+/// Prints each preset's name and description.
+pub fn execute() -> Result<(), HostError> {
+    let mut text = String::from(
+        "Built-in scenarios (use with --preset NAME; the same files are in scenarios/NAME.toml):\n\n",
+    );
+    for name in presets::names() {
+        let description = presets::description(name).unwrap_or_default();
+        text.push_str(&format!("  {name:<24} {description}\n"));
+    }
+    super::emit(None, &text)
+}

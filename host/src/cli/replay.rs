@@ -1,0 +1,232 @@
+//! `deg replay TRACE.csv`: drive the model with a recorded stretch; time series and cycles.
+
+use super::args::{si_number, ScenarioArgs};
+use super::run::{draw_plots, engine_label, series_grid, write_series};
+use super::{emit, json_text, print_warnings, Format};
+use crate::case::{cycle_windows, Case};
+use crate::core_run;
+use crate::error::HostError;
+use crate::plot::Series;
+use crate::progress::Progress;
+use crate::record::Sample;
+use crate::report::{cycles_csv, cycles_table, summary_from_samples, CycleRow};
+use crate::settings::Engine;
+use crate::simulation::{self, Grid, Request, StepRange};
+use clap::Args;
+use deg_core::CycleSummary;
+use std::path::PathBuf;
+
+const AFTER: &str = "Trace format: CSV with a header row; columns time_s [s] and stretch [–], \
+optionally battery_v [V] (else the battery ramps to --battery over --ramp). Values finite, time \
+strictly increasing, stretch within [--stretch-min, --stretch-max] (default [0.2, 20]), at least \
+2 rows. Time is measured from the first row.
+
+The core steps at its fixed --dt (default 1 ms) through the monotone cubic (PCHIP, \
+Fritsch–Carlson) interpolant of the trace: C¹, exact at the samples, no overshoot between them. \
+The reference integrates the same interpolant. Cycles are found by the core's detector (from \
+one minimum of λ to the next, --hysteresis 0.01); those starting at or after --window-start \
+(default 0) are reported, energies in kJ/m³ per V0.
+
+Examples:
+  deg replay data/sample-trace.csv
+  deg replay data/sample-trace.csv --out replay.csv --every 10 --plot figs/
+  deg replay my-trace.csv --model ve --dt 0.5m --format json";
+
+/// Arguments of `deg replay`.
+#[derive(Args, Debug)]
+#[command(after_help = AFTER)]
+pub struct ReplayArgs {
+    /// The trace (CSV: time_s, stretch[, battery_v]).
+    #[arg(value_name = "TRACE.csv")]
+    pub trace: PathBuf,
+    /// The model and run settings (the drive flags other than --battery/--ramp do not apply).
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Write the time series (CSV, as `deg run`) to this file (atomically).
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<PathBuf>,
+    /// Keep every N-th step of the time series only.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..), help_heading = "Output")]
+    pub every: u64,
+    /// Write time-series samples from this time on [s] (default 0).
+    #[arg(long, value_name = "S", value_parser = si_number, help_heading = "Output")]
+    pub from: Option<f64>,
+    /// Format of the cycle table on stdout.
+    #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
+    pub format: Format,
+    /// Draw the time series and the loops of the last cycle (SVG and PNG) into DIR/ or as
+    /// PREFIX-NAME.
+    #[arg(long, value_name = "DIR_OR_PREFIX", help_heading = "Output")]
+    pub plot: Option<PathBuf>,
+}
+
+/// Detects the trace's cycles with the core (no samples).
+pub fn detect_cycles(
+    case: &Case,
+    steps: u64,
+    progress: &Progress,
+) -> Result<Vec<CycleSummary<f64>>, HostError> {
+    let sc = &case.scenario;
+    let request = Request {
+        spec: &sc.spec,
+        excitation: case.excitation(),
+        dt_s: case.dt_s(),
+        steps,
+        windows: vec![],
+        grids: vec![],
+        cycles: true,
+    };
+    Ok(core_run::run(&request, sc.precision, progress)?.cycles)
+}
+
+/// Runs `deg replay`.
+pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
+    let case = Case::trace(&a.scenario.settings()?, &a.trace)?;
+    let steps = case.steps()?;
+    let dt = case.dt_s();
+    let sc = &case.scenario;
+    let volume = sc.spec.volume_m3();
+    let progress = Progress::stderr();
+    let want_series = a.out.is_some() || a.plot.is_some();
+    let mut grids = Vec::new();
+    if want_series {
+        grids.push(series_grid(a.from, a.every, dt, steps)?);
+    }
+    let from = case.window_start_step();
+    let (outcome, rows, cycle_samples) = match sc.engine {
+        Engine::Core => {
+            let request = Request {
+                spec: &sc.spec,
+                excitation: case.excitation(),
+                dt_s: dt,
+                steps,
+                windows: vec![],
+                grids: grids.clone(),
+                cycles: true,
+            };
+            let outcome = core_run::run(&request, sc.precision, &progress)?;
+            let kept: Vec<&CycleSummary<f64>> = outcome
+                .cycles
+                .iter()
+                .filter(|c| (c.start_s / dt).round() as u64 >= from)
+                .collect();
+            let rows: Vec<CycleRow> = kept
+                .iter()
+                .enumerate()
+                .map(|(i, c)| CycleRow::new(i + 1, c, volume))
+                .collect();
+            (outcome, rows, None)
+        }
+        Engine::Reference => {
+            let cycles = detect_cycles(&case, steps, &progress)?;
+            let windows = cycle_windows(&cycles, dt, from);
+            let dense = match (windows.first(), windows.last()) {
+                (Some(f), Some(l)) => Some(Grid {
+                    start: f.start,
+                    end: l.end,
+                    every: 1,
+                }),
+                _ => None,
+            };
+            grids.extend(dense);
+            let request = Request {
+                spec: &sc.spec,
+                excitation: case.excitation(),
+                dt_s: dt,
+                steps,
+                windows: windows.clone(),
+                grids,
+                cycles: false,
+            };
+            let outcome = simulation::run_reference(&request, sc.rtol, &progress)?;
+            let dense_samples = if dense.is_some() {
+                outcome.samples.last().cloned()
+            } else {
+                None
+            };
+            let rows = reference_rows(
+                &windows,
+                &outcome.windows,
+                dense_samples.as_deref().unwrap_or(&[]),
+                dt,
+                volume,
+            );
+            (outcome, rows, dense_samples)
+        }
+    };
+    print_warnings(&case, &outcome);
+    if let Some(out) = &a.out {
+        write_series(Some(out), &outcome.samples[0], sc.spec.branches.len())?;
+    }
+    if let Some(target) = &a.plot {
+        let series = &outcome.samples[0];
+        let last = rows.last().map(|r| (r.start_s, r.start_s + r.duration_s));
+        let source: &[Sample] = cycle_samples.as_deref().unwrap_or(series);
+        let cycle: Vec<Sample> = match last {
+            Some((t0, t1)) => source
+                .iter()
+                .filter(|s| s.t >= t0 - 0.5 * dt && s.t <= t1 + 0.5 * dt)
+                .cloned()
+                .collect(),
+            None => series.clone(),
+        };
+        let label = engine_label(&case);
+        draw_plots(
+            target,
+            &case,
+            &[Series {
+                label: &label,
+                samples: series,
+            }],
+            &[Series {
+                label: &label,
+                samples: &cycle,
+            }],
+        )?;
+    }
+    let text = match a.format {
+        Format::Json => json_text(&rows)?,
+        Format::Csv => cycles_csv(&rows),
+        Format::Table => {
+            let mut t = format!(
+                "{}\nmodel   {}\nengine  {}, dt = {dt} s, {steps} steps\n\n",
+                case.drive_label(),
+                sc.summary(),
+                engine_label(&case)
+            );
+            if rows.is_empty() {
+                t.push_str(&format!(
+                    "no complete cycle detected after {} s (a cycle runs from one minimum of λ to the next; hysteresis {})\n",
+                    sc.window_start_s, sc.spec.options.cycle_hysteresis
+                ));
+            } else {
+                t.push_str(&cycles_table(&rows));
+            }
+            t
+        }
+    };
+    emit(None, &text)
+}
+
+/// Cycle rows from the reference's windows, with the extremes from its dense samples.
+fn reference_rows(
+    windows: &[StepRange],
+    energies: &[deg_core::Energies<f64>],
+    dense: &[Sample],
+    dt: f64,
+    volume: f64,
+) -> Vec<CycleRow> {
+    windows
+        .iter()
+        .zip(energies)
+        .enumerate()
+        .map(|(i, (w, e))| {
+            let (t0, t1) = w.times(dt);
+            let inside = dense
+                .iter()
+                .filter(|s| s.t >= t0 - 0.5 * dt && s.t <= t1 + 0.5 * dt);
+            let summary = summary_from_samples(t0, t1, *e, inside);
+            CycleRow::new(i + 1, &summary, volume)
+        })
+        .collect()
+}

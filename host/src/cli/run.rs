@@ -1,0 +1,197 @@
+//! `deg run`: simulate the scenario and write its time series.
+
+use super::args::{si_number, ScenarioArgs};
+use super::print_warnings;
+use crate::atomic_write;
+use crate::case::Case;
+use crate::error::HostError;
+use crate::plot::{self, Figures, Series};
+use crate::progress::Progress;
+use crate::record::Sample;
+use crate::report::short;
+use crate::simulation::{self, Grid, Request, StepRange};
+use crate::timeseries;
+use clap::{Args, ValueEnum};
+use std::path::{Path, PathBuf};
+
+const AFTER: &str = "Output columns (SI): t_s, stretch, battery_v, phi_c_v, node_v, charge_c, \
+capacitance_f, i_diode_a, i_rs_a, i_load_a, stress_1_pa, stress_2_pa, lambda_v_1..N, flags \
+(core status bits: 1 CONDUCTING, 2 FIELD_HIGH, 4 WRINKLING, 8 INPUT_SATURATED, 16 INPUT_INVALID, \
+32 DIODE_NOT_CONVERGED, 64 VISCOUS_SATURATED, 128 CYCLE_CLOSED; 0 for the reference).
+
+Examples:
+  deg run --out run.csv                           201 s of the paper's case, every 1 ms step
+  deg run --every 100 --from 190 --out tail.csv   the last 11 s, every 0.1 s
+  deg run --duration 20 --every 10 --plot figs/   figures in figs/ (SVG and PNG)
+  deg run --engine reference --duration 5 --every 10";
+
+/// Time-series format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SeriesFormat {
+    /// CSV with a header row.
+    Csv,
+}
+
+/// Arguments of `deg run`.
+#[derive(Args, Debug)]
+#[command(after_help = AFTER)]
+pub struct RunArgs {
+    /// The scenario.
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Write the time series to this file (atomically) instead of stdout.
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<PathBuf>,
+    /// Keep every N-th step only (decimation; 1 = every step).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..), help_heading = "Output")]
+    pub every: u64,
+    /// Write samples from this time on [s] (default 0).
+    #[arg(long, value_name = "S", value_parser = si_number, help_heading = "Output")]
+    pub from: Option<f64>,
+    /// Time-series format.
+    #[arg(long, value_enum, default_value = "csv", help_heading = "Output")]
+    pub format: SeriesFormat,
+    /// Draw the time series, the λ–S1 loop and the Q–(φC+φRs) loop of the window (or of the
+    /// last period) as SVG and PNG: into DIR/ (ending in `/` or existing) or as PREFIX-NAME.
+    #[arg(long, value_name = "DIR_OR_PREFIX", help_heading = "Output")]
+    pub plot: Option<PathBuf>,
+}
+
+/// The grid of the written series: every `every`-th step from `from` s to the end.
+pub fn series_grid(from: Option<f64>, every: u64, dt: f64, steps: u64) -> Result<Grid, HostError> {
+    let from = from.unwrap_or(0.0);
+    if from.is_nan() || from < 0.0 {
+        return Err(HostError::Usage(format!(
+            "--from {from}: expected a time >= 0 s"
+        )));
+    }
+    let start = (from / dt * (1.0 - 1e-12)).ceil() as u64;
+    if start > steps {
+        return Err(HostError::Usage(format!(
+            "--from {from} s is after the end of the run ({} s)",
+            steps as f64 * dt
+        )));
+    }
+    Ok(Grid {
+        start,
+        end: steps,
+        every,
+    })
+}
+
+/// The cycle drawn as loops: the energy window if the run contains it, else the last period.
+pub fn loop_range(case: &Case, steps: u64) -> StepRange {
+    match case.nominal_window() {
+        Some(w) if w.end <= steps => w,
+        Some(w) => {
+            let len = w.end - w.start;
+            StepRange {
+                start: steps.saturating_sub(len),
+                end: steps,
+            }
+        }
+        None => StepRange {
+            start: 0,
+            end: steps,
+        },
+    }
+}
+
+/// Draws `series` (time series) and `cycle` (loops) under `target` and lists the files on
+/// stderr.
+pub fn draw_plots(
+    target: &Path,
+    case: &Case,
+    series: &[Series<'_>],
+    cycle: &[Series<'_>],
+) -> Result<(), HostError> {
+    let (a, b) = match cycle.first().map(|s| s.samples) {
+        Some([first, .., last]) => (first.t, last.t),
+        _ => (0.0, 0.0),
+    };
+    let figures = Figures {
+        title: case.scenario.summary(),
+        timeseries: series.to_vec(),
+        cycle: cycle.to_vec(),
+        cycle_label: format!("cycle [{}, {}] s", short(a), short(b)),
+        rs_ohm: case.scenario.spec.circuit.rs_ohm,
+    };
+    for f in plot::draw(target, &figures)? {
+        super::note(&format!("wrote {}", f.display()));
+    }
+    Ok(())
+}
+
+/// Writes samples as the time-series CSV to `out` or stdout.
+pub fn write_series(
+    out: Option<&Path>,
+    samples: &[Sample],
+    branches: usize,
+) -> Result<(), HostError> {
+    atomic_write::write_output(out, |w| timeseries::write_csv(w, samples, branches))
+}
+
+/// Runs `deg run`.
+pub fn execute(a: &RunArgs) -> Result<(), HostError> {
+    let case = Case::cosine(&a.scenario.settings()?)?;
+    let steps = case.steps()?;
+    let dt = case.dt_s();
+    let mut grids = vec![series_grid(a.from, a.every, dt, steps)?];
+    let loops = loop_range(&case, steps);
+    if a.plot.is_some() {
+        grids.push(Grid {
+            start: loops.start,
+            end: loops.end,
+            every: 1,
+        });
+    }
+    let sc = &case.scenario;
+    let request = Request {
+        spec: &sc.spec,
+        excitation: case.excitation(),
+        dt_s: dt,
+        steps,
+        windows: vec![],
+        grids,
+        cycles: false,
+    };
+    let outcome = simulation::run(
+        &request,
+        sc.engine,
+        sc.precision,
+        sc.rtol,
+        &Progress::stderr(),
+    )?;
+    print_warnings(&case, &outcome);
+    write_series(
+        a.out.as_deref(),
+        &outcome.samples[0],
+        sc.spec.branches.len(),
+    )?;
+    if let Some(target) = &a.plot {
+        let label = engine_label(&case);
+        draw_plots(
+            target,
+            &case,
+            &[Series {
+                label: &label,
+                samples: &outcome.samples[0],
+            }],
+            &[Series {
+                label: &label,
+                samples: &outcome.samples[1],
+            }],
+        )?;
+    }
+    Ok(())
+}
+
+/// "core (f64)" or "reference".
+pub fn engine_label(case: &Case) -> String {
+    match case.scenario.engine {
+        crate::settings::Engine::Core => {
+            format!("core ({:?})", case.scenario.precision).to_lowercase()
+        }
+        crate::settings::Engine::Reference => "reference".into(),
+    }
+}
