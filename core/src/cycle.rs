@@ -10,7 +10,7 @@
 
 use crate::energy::{Energies, EnergyAccumulator};
 use crate::real::Real;
-use heapless::HistoryBuf;
+use heapless::Deque;
 
 /// One completed cycle.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -97,7 +97,9 @@ pub struct CycleTracker<T, const K: usize> {
     /// After the candidate minimum.
     pending: Partial<T>,
     completed: u32,
-    history: HistoryBuf<CycleSummary<T>, K>,
+    /// The last K summaries, oldest first. A `Deque` rather than `HistoryBuf`: its writes have
+    /// no bounds-check panic path (checked by the no-panic test).
+    history: Deque<CycleSummary<T>, K>,
     /// Energies of the cycles closed since the window mark.
     closed_since_mark: EnergyAccumulator<T>,
     /// What `current + pending` held at the mark (subtracted once, when that cycle closes).
@@ -117,7 +119,7 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
             current: Partial::empty(),
             pending: Partial::empty(),
             completed: 0,
-            history: HistoryBuf::new(),
+            history: Deque::new(),
             closed_since_mark: EnergyAccumulator::new(),
             mark_offset: EnergyAccumulator::new(),
         }
@@ -210,7 +212,11 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
             stretch_max: finished.stretch_max,
         };
         self.completed = self.completed.saturating_add(1);
-        self.history.write(summary);
+        if self.history.is_full() {
+            self.history.pop_front();
+        }
+        // Cannot fail: there is room now (and with K = 0 nothing is kept).
+        let _ = self.history.push_back(summary);
         Some(summary)
     }
 
@@ -221,11 +227,11 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
 
     /// The most recent completed cycle.
     pub fn last(&self) -> Option<&CycleSummary<T>> {
-        self.history.recent()
+        self.history.back()
     }
 
     /// The stored cycles, oldest first (at most `K`).
     pub fn history(&self) -> impl Iterator<Item = &CycleSummary<T>> {
-        self.history.oldest_ordered()
+        self.history.iter()
     }
 }
