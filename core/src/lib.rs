@@ -45,8 +45,10 @@
 //!
 //! ## Numbers
 //! Generic over [`Real`] (`f32`, `f64`); transcendentals from `libm`, so that host and MCU give
-//! identical bits. The `micromath` feature swaps the f32 `atan` and `ln` for micromath's faster
-//! approximations; see the README for its measured effect.
+//! identical bits. The `micromath` feature swaps the f32 `atan` (electrostrictive permittivity)
+//! and `ln` (the diode's log-form Newton step) for micromath's faster approximations. Measured
+//! on the paper's VE case, cycle [200, 201] s, against f64: ΔE −0.13 %, W_mech −0.03 %,
+//! η −0.10 % (plain f32 with libm: within 2e-5); `core/tests/micromath.rs` holds it to 0.2 %.
 #![no_std]
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]
