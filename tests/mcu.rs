@@ -26,7 +26,7 @@ use std::sync::OnceLock;
 use deg_core::{Energies, Flags, Generator, InitialState, PaperDrive, Params, HASH_SEED};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
-/// measured on 2026-12-13 (deg-core at 13911c8, rustc 1.95.0, QEMU 10.0.2, `budget` image:
+/// measured on 2026-12-13 (deg-core at 8010326, rustc 1.95.0, QEMU 10.0.2, `budget` image:
 /// HYP 716.7 / 1289, VC 866.7 / 1439, VE 929.4 / 1464) plus 5 %, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
