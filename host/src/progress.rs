@@ -66,9 +66,9 @@ impl Progress {
         let mut s = self.lock();
         if s.bar.is_none() && s.started.is_some_and(|t| t.elapsed() >= DELAY) {
             let bar = ProgressBar::with_draw_target(Some(s.total), ProgressDrawTarget::stderr());
-            if let Ok(style) = ProgressStyle::with_template(
-                "{msg} [{bar:40}] {percent:>3}% {human_pos}/{human_len} steps, eta {eta}",
-            ) {
+            if let Ok(style) =
+                ProgressStyle::with_template("{msg} [{wide_bar}] {percent:>3}% (eta {eta})")
+            {
                 bar.set_style(style.progress_chars("=> "));
             }
             bar.set_message(s.label);
