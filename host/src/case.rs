@@ -120,6 +120,18 @@ impl Case {
         (self.scenario.window_start_s / self.dt_s()).ceil() as u64
     }
 
+    /// One line naming the model and its drive (the cosine's parameters, or the trace).
+    pub fn summary(&self) -> String {
+        match &self.trace {
+            Some(t) => format!(
+                "{}, trace {}",
+                self.scenario.model_summary(),
+                t.path.display()
+            ),
+            None => self.scenario.summary(),
+        }
+    }
+
     /// A label of the drive: "cosine" or the trace's path.
     pub fn drive_label(&self) -> String {
         match &self.trace {
@@ -129,7 +141,14 @@ impl Case {
                 t.rows,
                 crate::report::short(t.span_s)
             ),
-            None => "cosine drive".into(),
+            None => format!(
+                "λ = {} − {} cos(2π·{} Hz·t), φo ramped to {} V over {} s",
+                self.scenario.drive.mean,
+                self.scenario.drive.amplitude,
+                self.scenario.drive.frequency_hz,
+                self.scenario.drive.battery_v,
+                crate::report::short(self.scenario.drive.ramp_s)
+            ),
         }
     }
 

@@ -70,8 +70,8 @@ impl Scenario {
         1.0 / self.drive.frequency_hz
     }
 
-    /// One line naming the case, e.g. for table headers and plot titles.
-    pub fn summary(&self) -> String {
+    /// One line naming the model and circuit (no drive).
+    pub fn model_summary(&self) -> String {
         let model = match self.model {
             ModelChoice::Hyp => "HYP",
             ModelChoice::Vc => "VC",
@@ -85,15 +85,23 @@ impl Scenario {
             DiodeLaw::Shockley => "shockley",
             DiodeLaw::NoReverse => "no-reverse",
         };
+        let n = self.spec.branches.len();
         format!(
-            "{model} ({} Maxwell branch{}), {loading}, λo = {}, Λ = {}, f = {} Hz, φo = {} V, Rext = {:e} Ω, diode {diode}",
-            self.spec.branches.len(),
-            if self.spec.branches.len() == 1 { "" } else { "es" },
+            "{model} ({n} Maxwell branch{}), {loading}, Rext = {:e} Ω, diode {diode}",
+            if n == 1 { "" } else { "es" },
+            self.spec.circuit.rext_ohm,
+        )
+    }
+
+    /// One line naming the case with the cosine drive, e.g. for table headers and plot titles.
+    pub fn summary(&self) -> String {
+        format!(
+            "{}, λo = {}, Λ = {}, f = {} Hz, φo = {} V",
+            self.model_summary(),
             self.drive.mean,
             self.drive.amplitude,
             self.drive.frequency_hz,
             self.drive.battery_v,
-            self.spec.circuit.rext_ohm,
         )
     }
 }
@@ -300,7 +308,8 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
 }
 
 /// The Maxwell branches: the model's, with β and Γ̇ replaced by the given lists. A list of
-/// one value is repeated for every branch of the other list.
+/// one value is repeated for every branch of the other list; an empty list alone removes
+/// every branch.
 fn branches(s: &Settings, base: &[Branch<f64>]) -> Result<Vec<Branch<f64>>, HostError> {
     let base_beta: Vec<f64> = base.iter().map(|b| b.beta).collect();
     let base_gamma: Vec<f64> = base.iter().map(|b| b.gamma_dot_per_pa_s).collect();
@@ -309,6 +318,16 @@ fn branches(s: &Settings, base: &[Branch<f64>]) -> Result<Vec<Branch<f64>>, Host
         .gamma_dot_per_pa_s
         .as_ref()
         .map_or(&base_gamma, |v| &v.value);
+    // An explicitly empty list removes every branch (the other list, if not given, is the
+    // model's and does not count).
+    let explicit_empty =
+        |slot: &Option<Sourced<Vec<f64>>>| slot.as_ref().is_some_and(|v| v.value.is_empty());
+    let given = |slot: &Option<Sourced<Vec<f64>>>| slot.is_some();
+    if (explicit_empty(&s.beta) && !given(&s.gamma_dot_per_pa_s))
+        || (explicit_empty(&s.gamma_dot_per_pa_s) && !given(&s.beta))
+    {
+        return Ok(vec![]);
+    }
     if beta.is_empty() != gamma.is_empty() {
         let origin = s
             .beta
@@ -536,6 +555,15 @@ mod tests {
             ..Settings::default()
         };
         assert!(resolve(&s, DriveKind::Cosine).is_err());
+        let s = Settings {
+            beta: flag(vec![], "--beta"),
+            ..Settings::default()
+        };
+        let sc = resolve(&s, DriveKind::Cosine).unwrap();
+        assert!(
+            sc.spec.branches.is_empty(),
+            "an empty list alone removes the branches"
+        );
     }
 
     #[test]

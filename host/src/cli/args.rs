@@ -56,9 +56,11 @@ pub struct ScenarioArgs {
     /// before --scenario and the flags.
     #[arg(long, value_name = "NAME", help_heading = "Scenario")]
     pub preset: Option<String>,
-    /// Scenario file (TOML; format in docs/cli.md). Flags override its values.
+    /// Scenario file (TOML; format in docs/cli.md). Repeat to layer several, later ones over
+    /// earlier ones (e.g. a case, then a material from `deg calibrate --out`). Flags override
+    /// them.
     #[arg(long, value_name = "FILE", help_heading = "Scenario")]
-    pub scenario: Option<PathBuf>,
+    pub scenario: Vec<PathBuf>,
 
     /// Constitutive model: material branches and permittivity [default: vc].
     #[arg(long, value_enum, help_heading = "Model")]
@@ -238,13 +240,13 @@ impl ScenarioArgs {
         s
     }
 
-    /// Preset ← scenario file ← flags.
+    /// Preset ← scenario files (in order) ← flags.
     pub fn settings(&self) -> Result<Settings, HostError> {
         let mut s = Settings::default();
         if let Some(name) = &self.preset {
             s = s.overlay(presets::load(name)?);
         }
-        if let Some(path) = &self.scenario {
+        for path in &self.scenario {
             s = s.overlay(scenario_file::load(path)?);
         }
         Ok(s.overlay(self.flag_layer()))

@@ -188,7 +188,7 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
         (Some(f), Some(l)) => (f.window_s.0, l.window_s.1),
         _ => (0.0, 0.0),
     };
-    let _ = writeln!(s, "model      {}", sc.summary());
+    let _ = writeln!(s, "model      {}", sc.model_summary());
     let _ = writeln!(s, "drive      {}", case.drive_label());
     let _ = writeln!(
         s,

@@ -129,12 +129,13 @@ fn table(
     if let Some(d) = &sc.description {
         let _ = writeln!(s, "{d}");
     }
-    let _ = writeln!(s, "model   {}", sc.summary());
+    let _ = writeln!(s, "model   {}", sc.model_summary());
+    let _ = writeln!(s, "drive   {}", case.drive_label());
     let engine = match sc.engine {
         Engine::Core => format!(
             "core {:?}, dt = {} s{}, {steps} steps",
             sc.precision,
-            sc.dt_s,
+            short(sc.dt_s),
             sc.steps_per_cycle
                 .map_or(String::new(), |n| format!(" ({n} per cycle)"))
         )
@@ -142,7 +143,8 @@ fn table(
         .replace("F32", "f32"),
         Engine::Reference => format!(
             "reference, rtol = {:e}, sampled every {} s",
-            sc.rtol, sc.dt_s
+            sc.rtol,
+            short(sc.dt_s)
         ),
     };
     let _ = writeln!(s, "engine  {engine}");

@@ -140,9 +140,14 @@ pub fn print_warnings(case: &Case, outcome: &Outcome) {
     }
 }
 
-/// Writes a report to `out` (atomically) or stdout.
+/// Writes a report to `out` (atomically) or stdout, without trailing blanks on its lines.
 pub fn emit(out: Option<&Path>, text: &str) -> Result<(), HostError> {
-    atomic_write::write_output(out, |w| w.write_all(text.as_bytes()))
+    let mut clean = String::with_capacity(text.len());
+    for line in text.lines() {
+        clean.push_str(line.trim_end());
+        clean.push('\n');
+    }
+    atomic_write::write_output(out, |w| w.write_all(clean.as_bytes()))
 }
 
 /// Formats a JSON value with a trailing newline.

@@ -9,7 +9,7 @@ use crate::error::HostError;
 use crate::plot::Series;
 use crate::progress::Progress;
 use crate::record::Sample;
-use crate::report::{cycles_csv, cycles_table, summary_from_samples, CycleRow};
+use crate::report::{cycles_csv, cycles_table, short, summary_from_samples, CycleRow};
 use crate::settings::Engine;
 use crate::simulation::{self, Grid, Request, StepRange};
 use clap::Args;
@@ -189,10 +189,11 @@ pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
         Format::Csv => cycles_csv(&rows),
         Format::Table => {
             let mut t = format!(
-                "{}\nmodel   {}\nengine  {}, dt = {dt} s, {steps} steps\n\n",
+                "drive   {}\nmodel   {}\nengine  {}, dt = {} s, {steps} steps\n\n",
                 case.drive_label(),
-                sc.summary(),
-                engine_label(&case)
+                sc.model_summary(),
+                engine_label(&case),
+                short(dt)
             );
             if rows.is_empty() {
                 t.push_str(&format!(

@@ -110,7 +110,7 @@ pub fn draw_plots(
         _ => (0.0, 0.0),
     };
     let figures = Figures {
-        title: case.scenario.summary(),
+        title: case.summary(),
         timeseries: series.to_vec(),
         cycle: cycle.to_vec(),
         cycle_label: format!("cycle [{}, {}] s", short(a), short(b)),
