@@ -218,6 +218,44 @@ fn flags_override_the_scenario_file() {
 }
 
 #[test]
+fn scenario_files_layer_in_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = dir.path().join("case.toml");
+    let material = dir.path().join("material.toml");
+    std::fs::write(
+        &case,
+        "[material]\nmu_pa = 30e3\n[run]\nwindow_start_s = 4.0\n",
+    )
+    .unwrap();
+    std::fs::write(&material, "[material]\nmu_pa = 25e3\n").unwrap();
+    let (c, m) = (case.to_str().unwrap(), material.to_str().unwrap());
+    let layered = json(&[
+        "cycle",
+        "--scenario",
+        c,
+        "--scenario",
+        m,
+        "--format",
+        "json",
+        "-q",
+    ]);
+    let flags = json(&[
+        "cycle",
+        "--mu",
+        "25k",
+        "--window-start",
+        "4",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(
+        layered, flags,
+        "the later file's mu wins, the earlier file's window stays"
+    );
+}
+
+#[test]
 fn bad_toml_is_reported_at_line_and_column() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("bad.toml");
