@@ -7,8 +7,10 @@
 //!    f the evolution law of [`Loading::viscous_rate`]. ∂f/∂λv < 0, so the denominator is ≥ 2.
 //! 2. **Charge**, BDF2 (L-stable: Rs·C can be far below the step, e.g. 0.1 ms uniaxial) on
 //!    dQ/dt = (v_N − Q/C)/Rs − Q/(C Ri) (MODEL.md §4), with C = C(λ1) exact. Its implicit
-//!    update is linear in the node voltage: Q1 = α + β v_N. The first step, and any step more
-//!    than twice the previous one, uses backward Euler instead.
+//!    update is linear in the node voltage: Q1 = α + β v_N. The first step, any step more
+//!    than twice the previous one, a step at a kink or jump of the battery voltage, and the step
+//!    after a jump in Q (|ΔQ| > |Q|/2) use backward Euler instead, so that the history never
+//!    extrapolates across a discontinuity (the paper's ramp has two kinks: at 0 and at T/2).
 //! 3. **Node**: KCL i_D = i_Rs + v_N/Rext with v_N = φo − φD becomes
 //!    Is(e^x − 1) + G n vT x − K = 0, x = φD/(n vT), G = (1 − β/C)/Rs + 1/Rext,
 //!    K = P/Rs + φo/Rext, P = φo(1 − β/C) − α/C; solved by [`crate::diode::solve`].
@@ -67,8 +69,8 @@ struct Derived<T, const N: usize> {
     inv_rs: T,
     inv_ri: T,
     inv_rext: T,
-    /// 1/Rs + 1/Ri.
-    kappa: T,
+    /// Rs/Ri.
+    rs_over_ri: T,
     /// n vT, V.
     n_vt: T,
     /// 1/(n vT), 1/V.
@@ -134,6 +136,8 @@ pub struct Generator<T, const N: usize, const K: usize> {
     charge: Compensated<T>,
     /// Q0 − Q−1, the previous step's charge increment (BDF2 history).
     charge_step_prev: T,
+    /// φo1 − φo0 of the last step, V (to detect battery kinks).
+    battery_step_prev: T,
     /// φD one step back, V (for the diode's warm start).
     phi_d_prev: T,
     /// (h, h_prev, w, b·h) of the last BDF2 coefficients: recomputed only when dt changes.
@@ -201,7 +205,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             inv_rs,
             inv_ri,
             inv_rext: T::ONE / c.rext_ohm,
-            kappa: inv_rs + inv_ri,
+            rs_over_ri: c.rs_ohm * inv_ri,
             n_vt: c.diode.ideality * c.diode.thermal_voltage_v,
             inv_n_vt: T::ONE / (c.diode.ideality * c.diode.thermal_voltage_v),
             reverse_offset: match c.diode.law {
@@ -225,6 +229,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             charge_step_prev: T::ZERO,
             bdf2_cache: (T::ZERO, T::ZERO, T::ZERO, T::ZERO),
             phi_d_prev: T::ZERO,
+            battery_step_prev: T::ZERO,
             dt_prev: T::ZERO,
             battery: initial.battery_v,
             powers: Powers::default(),
@@ -257,6 +262,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         let node = model.solve_node(
             initial.charge_c,
             T::ZERO,
+            T::ONE,
             T::ONE / cap,
             initial.battery_v,
             T::ZERO,
@@ -345,15 +351,34 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             let (w, b) = bdf2_coefficients(h, self.dt_prev);
             self.bdf2_cache = (h, self.dt_prev, w, b * h);
         }
-        let (_, _, history_weight, bh) = self.bdf2_cache;
-        let denom = T::ONE + bh * self.derived.kappa * inv_cap;
+        // At a kink or jump of the battery voltage (its step changed by more than the mean of
+        // the two steps), or after a jump in Q (the last step moved Q by more than half of
+        // itself), BDF2's history would extrapolate what came before and overshoot (by 30 %
+        // after a 0 → 4 kV → 0 battery pulse); restart with backward Euler.
+        let battery_step = battery - self.battery;
+        let battery_kink = (battery_step - self.battery_step_prev).abs()
+            > T::from_f64(0.5) * (battery_step.abs() + self.battery_step_prev.abs());
+        let restart =
+            battery_kink || self.charge_step_prev.abs() > T::from_f64(0.5) * charge0.abs();
+        let (history_weight, bh) = if restart {
+            (T::ZERO, h)
+        } else {
+            (self.bdf2_cache.2, self.bdf2_cache.3)
+        };
+        // r = b h/(Rs C); D = 1 + b h κ/C = 1 + r (1 + Rs/Ri); β = b h/(Rs D) and
+        // 1 − β/C = (1 + r Rs/Ri)/D, written so that no 1 − (nearly 1) is formed: a stiff step
+        // (r ≫ 1) would otherwise lose log10(r) digits of the charging current in f32.
+        let r = bh * self.derived.inv_rs * inv_cap;
+        let rho = self.derived.rs_over_ri;
+        let inv_denom = T::ONE / (T::ONE + r * (T::ONE + rho));
+        let keep = (T::ONE + r * rho) * inv_denom;
         let history = history_weight * self.charge_step_prev;
-        let alpha = (charge0 + history) / denom;
-        let beta = bh * self.derived.inv_rs / denom;
+        let alpha = (charge0 + history) * inv_denom;
+        let beta = bh * self.derived.inv_rs * inv_denom;
         // Warm start: the diode voltage extrapolated linearly from the last two steps.
         let phi_d_guess =
             self.last.phi_d_v + (self.last.phi_d_v - self.phi_d_prev) * (h / self.dt_prev.max(h));
-        let mut node = self.solve_node(alpha, beta, inv_cap, battery, phi_d_guess);
+        let mut node = self.solve_node(alpha, beta, keep, inv_cap, battery, phi_d_guess);
         // The charge from the BDF2 relation itself, Q1 − Q0 = w (Q0 − Q−1) + b h dQ/dt(t1), with
         // the solved currents: algebraically α + β v_N, but free of the cancellation in α + β v_N.
         let charge_step = history + bh * (node.i_rs - node.i_ri);
@@ -406,6 +431,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
 
         // Shift the state.
         self.charge_step_prev = charge_step;
+        self.battery_step_prev = battery_step;
         self.phi_d_prev = self.last.phi_d_v;
         self.dt_prev = h;
         self.kin = kin1;
@@ -419,9 +445,17 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
 
     /// Solves the node for the implicit charge update Q1 = α + β v_N at capacitance `cap`.
     #[inline]
-    fn solve_node(&self, alpha: T, beta: T, inv_cap: T, battery: T, phi_d_guess: T) -> Node<T> {
+    /// `keep` = 1 − β/C, passed in accurate form.
+    fn solve_node(
+        &self,
+        alpha: T,
+        beta: T,
+        keep: T,
+        inv_cap: T,
+        battery: T,
+        phi_d_guess: T,
+    ) -> Node<T> {
         let d = &self.derived;
-        let keep = T::ONE - beta * inv_cap;
         let p = battery * keep - alpha * inv_cap;
         let g = keep * d.inv_rs + d.inv_rext;
         let k = p * d.inv_rs + battery * d.inv_rext;
