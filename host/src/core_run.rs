@@ -118,10 +118,11 @@ fn run_typed<T: Real, const N: usize>(
     })
 }
 
-#[cold]
-fn count_bits(counts: &mut [u64; 16], bits: u16) {
-    for (i, c) in counts.iter_mut().enumerate() {
-        *c += u64::from((bits >> i) & 1);
+#[inline]
+fn count_bits(counts: &mut [u64; 16], mut bits: u16) {
+    while bits != 0 {
+        counts[bits.trailing_zeros() as usize] += 1;
+        bits &= bits - 1;
     }
 }
 
