@@ -109,11 +109,18 @@ fn tails_are_finite_positive_and_c1() {
     }
     let (v, d) = exp_with_derivative(f64::NAN);
     assert_eq!((v, d), (0.0, 0.0));
-    // C¹ at the joins: value and slope continuous to the table's accuracy.
+    // At the joins value and slope are continuous to 3e-7 (the anchors' margin), and the
+    // tails never cross the table (monotone), in both types.
     for join in [X_MIN, X_MAX] {
         let (a, da) = exp_with_derivative(join - 1e-9);
         let (b, db) = exp_with_derivative(join + 1e-9);
-        assert!(((a - b) / b).abs() < 1e-8, "value jump at {join}");
-        assert!(((da - db) / db).abs() < 1e-6, "slope jump at {join}");
+        assert!(((a - b) / b).abs() < 4e-7, "value jump at {join}");
+        assert!(((da - db) / db).abs() < 4e-7, "slope jump at {join}");
+        assert!(a <= b, "not monotone across {join}");
+        let j = join as f32;
+        assert!(
+            exp(j.next_down()) <= exp(j) && exp(j) <= exp(j.next_up()),
+            "f32 join {join}"
+        );
     }
 }

@@ -150,8 +150,8 @@ fn odd_inputs_are_saturated_or_held_and_flagged() {
         battery_v: 500.0,
         dt_s: 1e-3,
     };
-    let before = g.step(good);
-    let held = g.step(StepInput { dt_s: -1.0, ..good });
+    let before = *g.step(good);
+    let held = *g.step(StepInput { dt_s: -1.0, ..good });
     assert!(held.flags.contains(Flags::INPUT_INVALID));
     assert_eq!(held.time_s, before.time_s);
     assert_eq!(held.charge_c, before.charge_c);
@@ -187,9 +187,9 @@ fn odd_inputs_are_saturated_or_held_and_flagged() {
             out.flags.contains(Flags::INPUT_INVALID) || out.flags.contains(Flags::INPUT_SATURATED),
             "{input:?} not flagged"
         );
-        assert!(finite(&out), "{input:?} gave {out:?}");
+        assert!(finite(out), "{input:?} gave {out:?}");
     }
-    let out = g.step(StepInput {
+    let out = *g.step(StepInput {
         stretch: f64::NAN,
         ..good
     });

@@ -48,10 +48,16 @@ enum Phase {
     SeekingMaximum,
 }
 
+/// Steps summed plainly before their block joins the compensated sums: a block of 16 loses at
+/// most ~16 roundings of its own size, and the compensated add runs once per block, not per step.
+const BLOCK: u8 = 16;
+
 /// Per-cycle accumulation of what happened since the opening boundary.
 #[derive(Clone, Copy, Debug, Default)]
 struct Partial<T> {
     energies: EnergyAccumulator<T>,
+    block: Energies<T>,
+    block_len: u8,
     min_stress: T,
     stretch_min: T,
     stretch_max: T,
@@ -61,22 +67,37 @@ impl<T: Real> Partial<T> {
     fn empty() -> Self {
         Self {
             energies: EnergyAccumulator::new(),
+            block: Energies::default(),
+            block_len: 0,
             min_stress: T::MAX,
             stretch_min: T::MAX,
             stretch_max: -T::MAX,
         }
     }
+    #[inline]
     fn add(&mut self, d: &Energies<T>, stress: T, stretch: T) {
-        self.energies.add(d);
+        self.block.accumulate(d);
+        self.block_len += 1;
+        if self.block_len >= BLOCK {
+            self.energies.add(&self.block);
+            self.block = Energies::default();
+            self.block_len = 0;
+        }
         self.min_stress = self.min_stress.min(stress);
         self.stretch_min = self.stretch_min.min(stretch);
         self.stretch_max = self.stretch_max.max(stretch);
+    }
+    /// The compensated total, the open block included.
+    fn total(&self) -> EnergyAccumulator<T> {
+        let mut e = self.energies;
+        e.add(&self.block);
+        e
     }
     fn is_empty(&self) -> bool {
         self.min_stress == T::MAX
     }
     fn merge(&mut self, o: &Self) {
-        self.energies.merge(&o.energies);
+        self.energies.merge(&o.total());
         self.min_stress = self.min_stress.min(o.min_stress);
         self.stretch_min = self.stretch_min.min(o.stretch_min);
         self.stretch_max = self.stretch_max.max(o.stretch_max);
@@ -130,8 +151,8 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
     /// window this way costs nothing per step.
     pub fn window(&self) -> Energies<T> {
         let mut total = self.closed_since_mark;
-        total.merge(&self.current.energies);
-        total.merge(&self.pending.energies);
+        total.merge(&self.current.total());
+        total.merge(&self.pending.total());
         total.merge_negated(&self.mark_offset);
         total.value()
     }
@@ -139,8 +160,8 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
     /// Starts a new energy window at the current sample.
     pub fn mark_window(&mut self) {
         self.closed_since_mark = EnergyAccumulator::new();
-        let mut open = self.current.energies;
-        open.merge(&self.pending.energies);
+        let mut open = self.current.total();
+        open.merge(&self.pending.total());
         self.mark_offset = open;
     }
 
@@ -193,7 +214,8 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
     fn close(&mut self) -> Option<CycleSummary<T>> {
         let finished = core::mem::replace(&mut self.current, self.pending);
         self.pending = Partial::empty();
-        self.closed_since_mark.merge(&finished.energies);
+        let finished_total = finished.total();
+        self.closed_since_mark.merge(&finished_total);
         self.closed_since_mark.merge_negated(&self.mark_offset);
         self.mark_offset = EnergyAccumulator::new();
         let start = self.boundary_time;
@@ -206,7 +228,7 @@ impl<T: Real, const K: usize> CycleTracker<T, K> {
         let summary = CycleSummary {
             start_s: start,
             duration_s: self.candidate_time - start,
-            energies: finished.energies.value(),
+            energies: finished_total.value(),
             min_stress_pa: finished.min_stress,
             stretch_min: finished.stretch_min,
             stretch_max: finished.stretch_max,

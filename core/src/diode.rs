@@ -45,7 +45,8 @@ pub fn residual_tolerance<T: Real>() -> T {
 pub struct DiodeSolution<T> {
     /// x = φD/(n vT) at the root.
     pub x: T,
-    /// Iterations used (each one evaluation of the tabulated exponential or of a logarithm).
+    /// Iterations used (each one evaluation of the tabulated exponential or of a logarithm;
+    /// 0 when deep reverse bias gives the root in closed form).
     pub iterations: u8,
     /// Relative residual |f| / (a·E + |b·x| + |c|) at the returned x.
     pub residual: T,
@@ -60,6 +61,17 @@ pub struct DiodeSolution<T> {
 pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
     let tol = residual_tolerance::<T>();
     let upper = c / b;
+    // Deep reverse bias (the diode's usual state): at x = c/b < −60 the exponential term is
+    // a·e^x < a·e^−60 = a·8.76e-27, so if that is below tol·|c| the root is c/b within the
+    // tolerance and no iteration is needed (reported as 0 iterations, residual 0).
+    if upper < T::from_f64(-60.0) && a * T::from_f64(8.76e-27) <= tol * c.abs() {
+        return DiodeSolution {
+            x: upper,
+            iterations: 0,
+            residual: T::ZERO,
+            converged: true,
+        };
+    }
     let mut hi = upper;
     let mut lo = -T::MAX;
     // Deep in reverse bias the root is c/b to within e^−40: start there and stop at once.

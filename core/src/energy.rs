@@ -53,6 +53,19 @@ impl<T: Real> Energies<T> {
         self.delta_e() - (self.e_c - self.d_diode - self.d_rs - self.d_ri)
     }
 
+    /// Adds `d` field by field (plain sums; see [`EnergyAccumulator`] for compensated ones).
+    #[inline]
+    pub fn accumulate(&mut self, d: &Energies<T>) {
+        self.e_in += d.e_in;
+        self.e_out += d.e_out;
+        self.e_c += d.e_c;
+        self.d_diode += d.d_diode;
+        self.d_rs += d.d_rs;
+        self.d_ri += d.d_ri;
+        self.d_viscous += d.d_viscous;
+        self.w_mech += d.w_mech;
+    }
+
     /// Every field scaled by `factor` (e.g. 1e-3/V0 for kJ/m³).
     pub fn scaled(&self, factor: T) -> Self {
         Energies {

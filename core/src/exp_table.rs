@@ -16,9 +16,9 @@
 //!
 //! Error against a correctly rounded e^x (truncation h⁴/24 ≈ 5.7e-10 plus rounding):
 //! ≤ 1e-9 relative in `f64`, ≤ 3e-7 relative in `f32` over [`X_MIN`, `X_MAX`] (tested).
-//! Outside the range: e^x_max·(1 + (x − x_max)) above (C¹, linear growth, never overflows
-//! for the bounded arguments the diode produces) and e^x_min / (1 + (x_min − x)) below
-//! (C¹, positive, decays to 0), both strictly increasing.
+//! Outside the range: e^x_max·(1 + (x − x_max)) above (linear growth, never overflows for
+//! the bounded arguments the diode produces) and e^x_min / (1 + (x_min − x)) below (positive,
+//! decays to 0), both strictly increasing, with value and slope continuous to 3e-7 at the joins.
 
 use crate::real::Real;
 
@@ -125,7 +125,7 @@ pub fn exp_with_derivative<T: Real>(x: T) -> (T, T) {
     let lo = T::from_f64(X_MIN);
     let hi = T::from_f64(X_MAX);
     if x > hi {
-        let e_hi = exp_in_range(hi);
+        let e_hi = T::from_f64(E_AT_MAX);
         // Cap far beyond any argument a bounded input can produce, so no ∞ arises.
         let grow = (T::ONE + (x - hi)).min(T::from_f64(1.0e20));
         (e_hi * grow, e_hi)
@@ -133,14 +133,20 @@ pub fn exp_with_derivative<T: Real>(x: T) -> (T, T) {
         let e = exp_in_range(x);
         (e, e)
     } else if x < lo {
-        let e_lo = exp_in_range(lo);
-        let d = T::ONE + (lo - x);
-        let v = e_lo / d;
-        (v, v / d)
+        let inv = T::ONE / (T::ONE + (lo - x));
+        let v = T::from_f64(E_AT_MIN) * inv;
+        (v, v * inv)
     } else {
         (T::ZERO, T::ZERO)
     }
 }
+
+/// The tails' anchors: e^X_MIN rounded down and e^X_MAX rounded up by 3e-7 (more than the
+/// table's error in either type), so that the tails join the table monotonically without
+/// evaluating it (the lower tail is where the diode sits in reverse bias, most of the time).
+/// The joins are continuous to 3e-7 relative.
+const E_AT_MIN: f64 = 1.9287492693389634e-22;
+const E_AT_MAX: f64 = 1.1420077324179011e+26;
 
 /// e^x from the table (see [`exp_with_derivative`]).
 #[inline]

@@ -270,7 +270,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         model.viscous_force = model.forces(&kin, &initial.viscous_stretch);
         let (s1, s2) = model.stresses(&kin, &initial.viscous_stretch, eps_r, node.phi_c);
         model.powers = Self::powers_of(&node, initial.battery_v, c.rs_ohm);
-        model.last = model.output(
+        model.write_output(
             T::ZERO,
             &kin,
             initial.battery_v,
@@ -289,13 +289,16 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
     /// [`Flags::INPUT_SATURATED`]; a NaN or infinite stretch or battery voltage holds the previous
     /// value and is flagged [`Flags::INPUT_INVALID`]; a dt that is ≤ 0 or not finite leaves the
     /// state untouched and returns the previous output with [`Flags::INPUT_INVALID`].
-    pub fn step(&mut self, input: StepInput<T>) -> StepOutput<T, N> {
+    ///
+    /// The output is returned by reference (it is also [`Generator::output_now`] until the next
+    /// call): copying it out costs ~100 instructions on a Cortex-M4F, a tenth of the step.
+    pub fn step(&mut self, input: StepInput<T>) -> &StepOutput<T, N> {
         let o = self.params.options;
         let mut flags = Flags::NONE;
         if !(input.dt_s > T::ZERO && input.dt_s.is_finite()) {
-            let mut held = self.last;
-            held.flags = Flags(held.flags.0 & !Flags::CYCLE_CLOSED.0) | Flags::INPUT_INVALID;
-            return held;
+            self.last.flags =
+                Flags(self.last.flags.0 & !Flags::CYCLE_CLOSED.0) | Flags::INPUT_INVALID;
+            return &self.last;
         }
         let h = if input.dt_s > o.dt_max_s {
             flags |= Flags::INPUT_SATURATED;
@@ -439,8 +442,8 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         self.viscous_force = forces1;
         self.battery = battery;
         self.powers = powers1;
-        self.last = self.output(time, &kin1, battery, cap, &node, s1, s2, flags);
-        self.last
+        self.write_output(time, &kin1, battery, cap, &node, s1, s2, flags);
+        &self.last
     }
 
     /// Solves the node for the implicit charge update Q1 = α + β v_N at capacitance `cap`.
@@ -531,10 +534,12 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         }
     }
 
+    /// Writes the step's output into `self.last` in place (one copy fewer than building and
+    /// assigning a new one: the output is the largest thing a step moves).
     #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn output(
-        &self,
+    fn write_output(
+        &mut self,
         time: T,
         kin: &Kinematics<T>,
         battery: T,
@@ -543,7 +548,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         s1: T,
         s2: T,
         mut flags: Flags,
-    ) -> StepOutput<T, N> {
+    ) {
         let field = node.phi_c * self.derived.inv_h0 * kin.inv_thickness_stretch;
         if node.phi_d > T::ZERO {
             flags |= Flags::CONDUCTING;
@@ -554,27 +559,26 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         if s1 < T::ZERO || s2 < T::ZERO {
             flags |= Flags::WRINKLING;
         }
-        StepOutput {
-            time_s: time,
-            stretch: kin.stretch,
-            battery_v: battery,
-            phi_c_v: node.phi_c,
-            node_v: node.node_v,
-            phi_d_v: node.phi_d,
-            charge_c: node.charge,
-            capacitance_f: cap,
-            i_diode_a: node.i_diode,
-            i_rs_a: node.i_rs,
-            i_load_a: node.i_load,
-            i_ri_a: node.i_ri,
-            stress_1_pa: s1,
-            stress_2_pa: s2,
-            viscous_stretch: self.viscous_stretch,
-            field_v_per_m: field,
-            flags,
-            diode_iterations: node.solution.iterations,
-            diode_residual: node.solution.residual,
-        }
+        let o = &mut self.last;
+        o.time_s = time;
+        o.stretch = kin.stretch;
+        o.battery_v = battery;
+        o.phi_c_v = node.phi_c;
+        o.node_v = node.node_v;
+        o.phi_d_v = node.phi_d;
+        o.charge_c = node.charge;
+        o.capacitance_f = cap;
+        o.i_diode_a = node.i_diode;
+        o.i_rs_a = node.i_rs;
+        o.i_load_a = node.i_load;
+        o.i_ri_a = node.i_ri;
+        o.stress_1_pa = s1;
+        o.stress_2_pa = s2;
+        o.viscous_stretch = self.viscous_stretch;
+        o.field_v_per_m = field;
+        o.flags = flags;
+        o.diode_iterations = node.solution.iterations;
+        o.diode_residual = node.solution.residual;
     }
 
     /// The output of the last step (or of t = 0).

@@ -14,7 +14,7 @@ macro_rules! proven {
         #[cfg_attr(feature = "no-panic-proof", no_panic::no_panic)]
         #[inline(never)]
         fn $name(g: &mut Generator<$t, $n, 8>, input: StepInput<$t>) -> StepOutput<$t, $n> {
-            g.step(input)
+            *g.step(input)
         }
     };
 }

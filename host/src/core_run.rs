@@ -79,7 +79,7 @@ fn run_typed<T: Real, const N: usize>(
     progress.start(request.steps, "core");
     for k in 1..=request.steps {
         let t = k as f64 * request.dt_s;
-        let out = model.step(StepInput {
+        let out = *model.step(StepInput {
             stretch: T::from_f64(excitation.stretch(t)),
             battery_v: T::from_f64(excitation.battery_v(t)),
             dt_s: dt,

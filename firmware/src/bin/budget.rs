@@ -64,7 +64,7 @@ fn main() -> ! {
 fn step_once<const N: usize>(
     model: &mut Generator<f32, N, HISTORY>,
     input: StepInput<f32>,
-) -> StepOutput<f32, N> {
+) -> &StepOutput<f32, N> {
     model.step(input)
 }
 

@@ -13,7 +13,7 @@ use panic_semihosting as _;
 const STEPS: u32 = 3_000;
 
 #[inline(never)]
-fn step_once(model: &mut Generator<f32, 1, 4>, input: StepInput<f32>) -> StepOutput<f32, 1> {
+fn step_once(model: &mut Generator<f32, 1, 4>, input: StepInput<f32>) -> &StepOutput<f32, 1> {
     model.step(input)
 }
 
