@@ -52,6 +52,9 @@ pub struct DiodeSolution<T> {
     pub residual: T,
     /// `true` if the residual met [`residual_tolerance`] within [`MAX_ITERATIONS`].
     pub converged: bool,
+    /// The exponential term a·E(x) at the returned x, A (the diode's forward current): exact
+    /// in relative terms even where the linear terms nearly cancel.
+    pub exp_term: T,
 }
 
 /// Solves a·E(x) + b·x − c = 0 for x, starting from `guess` (e.g. the previous step's root).
@@ -70,6 +73,7 @@ pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
             iterations: 0,
             residual: T::ZERO,
             converged: true,
+            exp_term: T::ZERO,
         };
     }
     let mut hi = upper;
@@ -85,6 +89,7 @@ pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
         iterations: 0,
         residual: T::MAX,
         converged: false,
+        exp_term: T::ZERO,
     };
     let mut iteration: u8 = 0;
     // c/b is an analytic bound, not an evaluated point: a Newton step beyond it may land on it.
@@ -97,14 +102,16 @@ pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
         // is below 1e-13 of any admissible slope b (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and g would lose
         // its absolute accuracy (eps·|x|).
         let log_form = log_form_usable && headroom > b && x > T::from_f64(-30.0);
-        let (right_of_root, step, residual) = if log_form {
-            // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0.
+        let (right_of_root, step, residual, exp_term) = if log_form {
+            // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0,
+            // and a·e^x = headroom·e^g ≈ headroom (1 + g).
             let g = x - (headroom / a).ln();
             let scale = headroom + (b * x).abs() + c.abs();
             (
                 g > T::ZERO,
                 g / (T::ONE + b / headroom),
                 g.abs() * headroom / scale,
+                headroom * (T::ONE + g),
             )
         } else {
             let (e, de) = exp_table::exp_with_derivative(x);
@@ -116,13 +123,14 @@ pub fn solve<T: Real>(a: T, b: T, c: T, guess: T) -> DiodeSolution<T> {
             } else {
                 T::ZERO
             };
-            (f > T::ZERO, f / (a * de + b), residual)
+            (f > T::ZERO, f / (a * de + b), residual, ae)
         };
         best = DiodeSolution {
             x,
             iterations: iteration,
             residual,
             converged: residual <= tol,
+            exp_term,
         };
         if best.converged {
             break;

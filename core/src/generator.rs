@@ -471,7 +471,9 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         );
         let phi_d = solution.x * d.n_vt;
         let node_v = battery - phi_d;
-        let i_rs = (p - phi_d * keep) * d.inv_rs;
+        // Currents from the diode law at the root, and i_Rs by the KCL: in reverse bias
+        // i_D ≈ −Is is a 1e-2 remainder of i_Rs + i_load, which f32 could not resolve from them.
+        let i_diode = solution.exp_term - d.reverse_offset;
         let i_load = node_v * d.inv_rext;
         let charge = alpha + beta * node_v;
         let phi_c = charge * inv_cap;
@@ -480,9 +482,9 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             node_v,
             charge,
             phi_c,
-            i_rs,
+            i_rs: i_diode - i_load,
             i_load,
-            i_diode: i_rs + i_load,
+            i_diode,
             i_ri: phi_c * d.inv_ri,
             solution,
         }
