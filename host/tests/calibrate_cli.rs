@@ -1,8 +1,4 @@
 //! `deg calibrate` through the binary: exit statuses, stdout, stderr, files.
-//!
-//! The `deg` command is wired by the CLI (host/src/main.rs). While main.rs is still the stub
-//! that prints "no commands yet", these tests report that and return; once `deg calibrate` is
-//! wired they run in full.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -12,17 +8,6 @@ fn deg(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("run deg")
-}
-
-/// `false` (with a note) while main.rs is the stub without commands.
-fn wired() -> bool {
-    let o = deg(&["calibrate", "--help"]);
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    if !o.status.success() && stderr.contains("no commands yet") {
-        eprintln!("note: `deg calibrate` is not wired into main.rs yet; skipping");
-        return false;
-    }
-    true
 }
 
 fn synthetic(name: &str) -> String {
@@ -39,9 +24,6 @@ fn path(p: &Path) -> String {
 
 #[test]
 fn mechanical_json_toml_and_plot() {
-    if !wired() {
-        return;
-    }
     let dir = tempfile::tempdir().unwrap();
     let toml: PathBuf = dir.path().join("material.toml");
     let plot = dir.path().join("fit");
@@ -71,9 +53,6 @@ fn mechanical_json_toml_and_plot() {
 
 #[test]
 fn permittivity_table_and_json() {
-    if !wired() {
-        return;
-    }
     let o = deg(&[
         "calibrate",
         "permittivity",
@@ -98,9 +77,6 @@ fn permittivity_table_and_json() {
 
 #[test]
 fn bad_data_exit_1_with_file_line_and_no_output() {
-    if !wired() {
-        return;
-    }
     let dir = tempfile::tempdir().unwrap();
     let data = dir.path().join("bad.csv");
     std::fs::write(
