@@ -23,18 +23,9 @@ fn cycle<T: Real, const N: usize>(p: Params<T, N>, spc: u32, f: f64) -> Energies
     for _ in 0..spc {
         g.step(drive.next_input());
     }
-    let e = g.window().scaled(T::from_f64(1e-3) / g.volume_m3());
-    let w = |x: T| x.to_f64();
-    Energies {
-        e_in: w(e.e_in),
-        e_out: w(e.e_out),
-        e_c: w(e.e_c),
-        d_diode: w(e.d_diode),
-        d_rs: w(e.d_rs),
-        d_ri: w(e.d_ri),
-        d_viscous: w(e.d_viscous),
-        w_mech: w(e.w_mech),
-    }
+    g.window()
+        .scaled(T::from_f64(1e-3) / g.volume_m3())
+        .to_f64()
 }
 
 fn row(name: &str, e: Energies<f64>) {

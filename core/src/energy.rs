@@ -66,6 +66,20 @@ impl<T: Real> Energies<T> {
         self.w_mech += d.w_mech;
     }
 
+    /// Every field widened to f64 (exact).
+    pub fn to_f64(&self) -> Energies<f64> {
+        Energies {
+            e_in: self.e_in.to_f64(),
+            e_out: self.e_out.to_f64(),
+            e_c: self.e_c.to_f64(),
+            d_diode: self.d_diode.to_f64(),
+            d_rs: self.d_rs.to_f64(),
+            d_ri: self.d_ri.to_f64(),
+            d_viscous: self.d_viscous.to_f64(),
+            w_mech: self.w_mech.to_f64(),
+        }
+    }
+
     /// Every field scaled by `factor` (e.g. 1e-3/V0 for kJ/m³).
     pub fn scaled(&self, factor: T) -> Self {
         Energies {

@@ -191,16 +191,7 @@ pub fn sample<T: Real, const N: usize>(t: f64, o: &StepOutput<T, N>) -> Sample {
 
 /// Energies widened to f64.
 pub fn widen<T: Real>(e: &Energies<T>) -> Energies<f64> {
-    Energies {
-        e_in: e.e_in.to_f64(),
-        e_out: e.e_out.to_f64(),
-        e_c: e.e_c.to_f64(),
-        d_diode: e.d_diode.to_f64(),
-        d_rs: e.d_rs.to_f64(),
-        d_ri: e.d_ri.to_f64(),
-        d_viscous: e.d_viscous.to_f64(),
-        w_mech: e.w_mech.to_f64(),
-    }
+    e.to_f64()
 }
 
 fn widen_cycle<T: Real>(c: &CycleSummary<T>) -> CycleSummary<f64> {

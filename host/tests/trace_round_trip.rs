@@ -3,19 +3,6 @@
 //! metrics as the cosine case itself, within 1e-4 relative, on the cycle [10, 11] s.
 use std::process::Command;
 
-const KEYS: [&str; 10] = [
-    "e_in",
-    "e_out",
-    "delta_e",
-    "e_c",
-    "d_diode",
-    "d_rs",
-    "d_ri",
-    "d_viscous",
-    "w_mech",
-    "eta",
-];
-
 fn deg(args: &[&str]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_deg"))
         .args(args)
@@ -56,7 +43,7 @@ fn sampled_cosine_replays_to_the_cosine_metrics() {
         .find(|c| (c["start_s"].as_f64().unwrap() - 10.0).abs() < 1e-9)
         .expect("a cycle starting at 10 s");
     let cosine = deg(&["cycle", "--window-start", "10", "--format", "json", "-q"]);
-    for k in KEYS {
+    for k in deg_host::report::KEYS {
         let (a, b) = (cycle[k].as_f64().unwrap(), cosine[k].as_f64().unwrap());
         let rel = (a - b).abs() / b.abs();
         println!("{k}: trace {a:.9e} cosine {b:.9e} rel {rel:.2e}");

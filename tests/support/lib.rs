@@ -49,17 +49,9 @@ pub fn core_cycle<T: Real, const N: usize>(
     for _ in 0..steps_per_cycle {
         step(&mut g);
     }
-    let e = g.window().scaled(T::from_f64(1e-3) / g.volume_m3());
-    Energies {
-        e_in: e.e_in.to_f64(),
-        e_out: e.e_out.to_f64(),
-        e_c: e.e_c.to_f64(),
-        d_diode: e.d_diode.to_f64(),
-        d_rs: e.d_rs.to_f64(),
-        d_ri: e.d_ri.to_f64(),
-        d_viscous: e.d_viscous.to_f64(),
-        w_mech: e.w_mech.to_f64(),
-    }
+    g.window()
+        .scaled(T::from_f64(1e-3) / g.volume_m3())
+        .to_f64()
 }
 
 /// |a − b| / |b|.
