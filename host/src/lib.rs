@@ -6,7 +6,9 @@
 
 pub mod calibrate;
 pub mod error;
+pub mod lambda_max;
 pub mod model;
+pub mod paper;
 pub mod record;
 pub mod reference;
 pub mod signal;
@@ -24,6 +26,7 @@ pub mod scenario;
 pub mod scenario_file;
 pub mod settings;
 pub mod simulation;
+pub mod sweep;
 pub mod timeseries;
 pub mod trace;
 

@@ -6,9 +6,12 @@
 pub mod args;
 pub mod compare;
 pub mod cycle;
+pub mod lambda_max;
+pub mod paper;
 pub mod presets;
 pub mod replay;
 pub mod run;
+pub mod sweep;
 
 use crate::atomic_write;
 use crate::case::Case;
@@ -76,6 +79,12 @@ pub enum Command {
     Compare(compare::CompareArgs),
     /// List the built-in scenarios (the paper's cases) for --preset.
     Presets,
+    /// Reproduce the paper: every published number beside deg's, and the figures.
+    Paper(paper::PaperArgs),
+    /// One cycle's metrics over a grid of one or two parameters, in parallel; CSV and heat map.
+    Sweep(sweep::SweepArgs),
+    /// The largest amplitude Λ with S1 >= 0 over a stabilised cycle (Table MaxLambda).
+    LambdaMax(lambda_max::LambdaMaxArgs),
     /// Fit material parameters to test data.
     Calibrate {
         /// What to fit.
@@ -120,6 +129,9 @@ pub fn execute(command: &Command) -> Result<(), HostError> {
         Command::Replay(a) => replay::execute(a),
         Command::Compare(a) => compare::execute(a),
         Command::Presets => presets::execute(),
+        Command::Paper(a) => paper::execute(a),
+        Command::Sweep(a) => sweep::execute(a),
+        Command::LambdaMax(a) => lambda_max::execute(a),
         Command::Calibrate { command } => crate::calibrate::run(command),
     }
 }

@@ -1,0 +1,220 @@
+//! `deg lambda-max`: the largest stretch amplitude with S1 ≥ 0 over a stabilised cycle
+//! (Table MaxLambda, MODEL.md §7).
+
+use super::args::{si_number, ScenarioArgs};
+use super::{emit, json_text, Format};
+use crate::error::HostError;
+use crate::lambda_max::{self, Config, EvolutionLaw, LambdaMax, StressMeasure};
+use crate::paper::published;
+use crate::scenario::{resolve, DriveKind, Scenario};
+use crate::settings::{Engine, Origin, Sourced};
+use clap::Args;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+const AFTER: &str = "Λmax is the largest Λ in λ(t) = λo − Λ cos(2π f t) for which the in-plane \
+nominal stress min(S1, S2), electrical term included, stays >= 0 over a stabilised cycle \
+(MODEL.md §7). Stabilised: the drive runs for --warmup (default 12 τ, τ = 2/(βμΓ̇) = 45.0 s for \
+VHB-4910, rounded up to whole periods) and the cycle centred on the next minimum of λ is sampled \
+at every grid step (dt = T/--steps-per-cycle) with a parabolic refinement of the minimum; the \
+change of the minimum over the last 5 τ and Aitken's estimate of what is still to come (from the \
+cycles 10 τ and 5 τ before) are reported. Λ is bracketed by \
+Brent's method until the bracket is narrower than --tol. The defaults are the paper's: model VC, \
+Rext = 0.1 GΩ, f = 1 Hz; the engine defaults to the reference solver here.
+
+Examples:
+  deg lambda-max --lambda-o 3
+  deg lambda-max --lambda-o 1.8 --frequency 0.1 --diode no-reverse --format json
+  deg lambda-max --lambda-o 4 --engine core --steps-per-cycle 400 --stress mechanical";
+
+/// Arguments of `deg lambda-max`.
+#[derive(Args, Debug)]
+#[command(after_help = AFTER)]
+pub struct LambdaMaxArgs {
+    /// The scenario (--amplitude does not apply: it is what is searched).
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Width of the final bracket on Λ [–].
+    #[arg(long, value_name = "X", default_value = "1e-4", value_parser = si_number, help_heading = "Search")]
+    pub tol: f64,
+    /// Warm-up before the sampled cycle [s] (default 12 τ of the slowest branch; 200 s without
+    /// branches).
+    #[arg(long, value_name = "S", value_parser = si_number, help_heading = "Search")]
+    pub warmup: Option<f64>,
+    /// The stress that must stay >= 0: total (with the electrical term) or its mechanical part.
+    #[arg(long, value_enum, default_value = "total", help_heading = "Search")]
+    pub stress: StressMeasure,
+    /// Evolution law of λv for the stress: derived (eq. EvolutionLawII, what deg integrates) or
+    /// printed (eq. DiffEqLambdaVisco, a misprint; re-integrated over the run, MODEL.md §5).
+    #[arg(long, value_enum, default_value = "derived", help_heading = "Search")]
+    pub evolution_law: EvolutionLaw,
+    /// Initial bracket LO,HI on Λ (default min(0.05, (λo − 1)/10), λo − 1.001).
+    #[arg(long, value_name = "LO,HI", value_delimiter = ',', num_args = 2, value_parser = si_number, help_heading = "Search")]
+    pub bracket: Option<Vec<f64>>,
+    /// Report format (csv is not offered: json or table).
+    #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
+    pub format: Format,
+    /// Write the report to this file (atomically) instead of stdout.
+    #[arg(long, value_name = "PATH", help_heading = "Output")]
+    pub out: Option<PathBuf>,
+}
+
+/// The scenario of a Λmax search: the flags' case with the engine defaulting to the reference.
+pub fn scenario(args: &ScenarioArgs) -> Result<Scenario, HostError> {
+    if args.amplitude.is_some() {
+        return Err(HostError::Usage(
+            "--amplitude: deg lambda-max searches the amplitude".into(),
+        ));
+    }
+    let mut s = args.settings()?;
+    if s.engine.is_none() {
+        s.engine = Some(Sourced::new(Engine::Reference, Origin::Default));
+    }
+    resolve(&s, DriveKind::Cosine)
+}
+
+#[derive(Serialize)]
+struct Report<'a> {
+    lambda_o: f64,
+    frequency_hz: f64,
+    rext_ohm: f64,
+    diode: &'static str,
+    engine: &'static str,
+    model: String,
+    #[serde(flatten)]
+    result: &'a LambdaMax,
+    paper: Option<f64>,
+    rel_diff: Option<f64>,
+}
+
+/// Runs `deg lambda-max`.
+pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
+    if matches!(a.format, Format::Csv) {
+        return Err(HostError::Usage(
+            "--format csv: deg lambda-max prints a table or JSON".into(),
+        ));
+    }
+    let sc = scenario(&a.scenario)?;
+    let cfg = Config {
+        warmup_s: a.warmup,
+        tol: a.tol,
+        measure: a.stress,
+        bracket: a.bracket.as_ref().map(|b| (b[0], b[1])),
+        law: a.evolution_law,
+        ..Config::default()
+    };
+    if let Some(w) = a.warmup {
+        if w.is_nan() || w < 0.0 {
+            return Err(HostError::Usage(format!("--warmup {w}: expected >= 0 s")));
+        }
+    }
+    let r = lambda_max::lambda_max(&sc, &cfg)?;
+    let paper = published::lambda_max(sc.drive.mean);
+    let engine = match sc.engine {
+        Engine::Core => "core",
+        Engine::Reference => "reference",
+    };
+    let diode = match sc.spec.circuit.diode.law {
+        deg_core::DiodeLaw::Shockley => "shockley",
+        deg_core::DiodeLaw::NoReverse => "no-reverse",
+    };
+    let text = match a.format {
+        Format::Json => json_text(&Report {
+            lambda_o: sc.drive.mean,
+            frequency_hz: sc.drive.frequency_hz,
+            rext_ohm: sc.spec.circuit.rext_ohm,
+            diode,
+            engine,
+            model: sc.model_summary(),
+            result: &r,
+            paper,
+            rel_diff: paper.map(|p| (r.lambda_max - p) / p),
+        })?,
+        _ => table(&sc, &r, paper, engine, a.evolution_law),
+    };
+    emit(a.out.as_deref(), &text)
+}
+
+fn table(
+    sc: &Scenario,
+    r: &LambdaMax,
+    paper: Option<f64>,
+    engine: &str,
+    law: EvolutionLaw,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Λmax = {:.4}  (final bracket [{:.5}, {:.5}], tolerance {:e} on Λ)",
+        r.lambda_max, r.bracket.0, r.bracket.1, r.tol
+    );
+    if let Some(p) = paper {
+        let _ = writeln!(
+            s,
+            "paper (Table MaxLambda, λo = {}): {p:.2}; deg − paper = {:+.2} %",
+            sc.drive.mean,
+            100.0 * (r.lambda_max - p) / p
+        );
+    }
+    let _ = writeln!(s, "model   {}", sc.model_summary());
+    let _ = writeln!(
+        s,
+        "drive   λ = {} − Λ cos(2π·{} Hz·t), φo ramped to {} V over {} s",
+        sc.drive.mean,
+        sc.drive.frequency_hz,
+        sc.drive.battery_v,
+        crate::report::short(sc.drive.ramp_s)
+    );
+    let _ = writeln!(
+        s,
+        "engine  {engine}{}",
+        match sc.engine {
+            Engine::Core => format!(", dt = {} s", crate::report::short(sc.dt_s)),
+            Engine::Reference => format!(
+                ", rtol = {:e}, sampled every {} s",
+                sc.rtol,
+                crate::report::short(sc.dt_s)
+            ),
+        }
+    );
+    let measure = match r.measure {
+        StressMeasure::Total => "min(S1, S2), total (electrical term included)",
+        StressMeasure::Mechanical => "min(S1, S2), mechanical part only",
+    };
+    let _ = writeln!(
+        s,
+        "stress  {measure} >= 0 over the cycle centred on t = warm-up"
+    );
+    if law == EvolutionLaw::Printed {
+        let _ = writeln!(
+            s,
+            "law     λv from the printed eq. (DiffEqLambdaVisco), a misprint (MODEL.md §5)"
+        );
+    }
+    let _ = writeln!(
+        s,
+        "stable  warm-up {} s{}; at Λ = {:.5} min S moved {:.2e} (in Λ) over the last 5 τ, estimated residual {:.1e}",
+        crate::report::short(r.warmup_s),
+        if r.tau_s > 0.0 {
+            format!(" = {:.1} τ (τ = 2/(βμΓ̇) = {:.2} s)", r.warmup_s / r.tau_s, r.tau_s)
+        } else {
+            String::new()
+        },
+        r.bracket.0,
+        r.drift_lambda.abs(),
+        r.residual_lambda.abs()
+    );
+    let _ = writeln!(s);
+    let _ = writeln!(s, "{:>10} {:>14} {:>12}", "Λ", "min S [kPa]", "at t [s]");
+    for p in &r.evaluations {
+        let _ = writeln!(
+            s,
+            "{:>10.6} {:>14.6} {:>12.4}",
+            p.amplitude,
+            p.min_stress_pa * 1e-3,
+            p.min_time_s
+        );
+    }
+    s
+}

@@ -1,0 +1,134 @@
+//! `deg paper`: every published number of the paper beside deg's, and the paper's figures.
+
+use super::{emit, json_text, note};
+use crate::atomic_write;
+use crate::error::HostError;
+use crate::paper::{self, rows, Options};
+use crate::progress::Progress;
+use clap::{Args, ValueEnum};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+const AFTER: &str = "Every number of MODEL.md §8 (Tables CyclePerformance_Hyperelasticity, \
+CyclePerformance_amplitude and MaxLambda, the equal-capacitance efficiencies, the efficiency \
+differences, the sign change of η at high Rext, the change of η over f, the dissipations) with \
+the paper's value, deg's, the relative difference (deg − paper)/paper, the engine and the reading \
+(diode law, window). Alternative readings follow their row (marked ↳; `primary: false` in JSON) \
+and state their difference to it. Tables come from the reference solver; the η maps and curves \
+from the core (checked against the reference at five points of every map, reported on stderr and \
+in DIR/data/core-check.csv). docs/paper-reproduction.md explains every deviation.
+
+With --out DIR: comparison.{txt,json,csv}, the figures as SVG and PNG (loops-0.1hz, loops-1hz, \
+dissipation-vs-f, eta-map-{hyp,vc,ve}-{0.50,0.25,0.10}, eta-vs-f-1gohm, eta-vs-rext-1hz[-shockley], \
+eta-vs-f-lambda-o, eta-vs-f-uniaxial) and their data as CSV under DIR/data/. Without --out only the \
+comparison is computed (no maps, no figures).
+
+`--format json` prints an array of rows {table, case, quantity, unit, paper, deg, rel_diff, engine, \
+reading, primary, note, command}: η and its differences in % (pp), energies in kJ/m³, Rext in GΩ.
+
+Examples:
+  deg paper --out out/paper            everything (about 1–2 minutes on 2 cores)
+  deg paper --format json > rows.json  the comparison only";
+
+/// Report format of `deg paper`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PaperFormat {
+    /// Aligned text, grouped by table.
+    Table,
+    /// A JSON array of rows.
+    Json,
+    /// CSV, one row per compared number.
+    Csv,
+}
+
+/// Arguments of `deg paper`.
+#[derive(Args, Debug)]
+#[command(after_help = AFTER)]
+pub struct PaperArgs {
+    /// Write the comparison, the figures and their data into this directory (created).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Report format on stdout.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: PaperFormat,
+    /// Core steps per period for the η maps and curves (the core's error on η at 200 is
+    /// below 0.02 percentage points, docs/paper-reproduction.md).
+    #[arg(long, value_name = "N", default_value_t = 200, value_parser = clap::value_parser!(u32).range(20..=100_000))]
+    pub steps_per_cycle: u32,
+    /// Map grid: points in f (0.1 … 10 Hz) x points in Rext (1 MΩ … 1 TΩ), geometric.
+    #[arg(long, value_name = "NFxNR", default_value = "13x25", value_parser = parse_grid)]
+    pub map_grid: (usize, usize),
+}
+
+fn parse_grid(text: &str) -> Result<(usize, usize), String> {
+    let (a, b) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{text}`: expected NFxNR, e.g. 13x25"))?;
+    let parse = |s: &str| -> Result<usize, String> {
+        s.trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (3..=200).contains(n))
+            .ok_or_else(|| format!("`{s}`: expected an integer in 3 … 200"))
+    };
+    Ok((parse(a)?, parse(b)?))
+}
+
+/// Runs `deg paper`.
+pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
+    let started = std::time::Instant::now();
+    let opts = Options {
+        out: a.out.clone(),
+        steps_per_cycle: a.steps_per_cycle,
+        map_grid: a.map_grid,
+        ..Options::default()
+    };
+    let r = paper::reproduce(&opts, &Progress::stderr())?;
+    let table = format!(
+        "Bortot, Denzer, Menzel & Gei (IJSS 2016) reproduced by deg: paper vs deg, rel diff = (deg − paper)/paper\n{}",
+        rows::text_table(&r.rows)
+    );
+    if let Some(dir) = &a.out {
+        for (name, text) in [
+            ("comparison.txt", table.clone()),
+            ("comparison.json", json_text(&r.rows)?),
+            ("comparison.csv", rows::csv(&r.rows)),
+        ] {
+            let path = dir.join(name);
+            atomic_write::write_file(&path, |w| w.write_all(text.as_bytes()))?;
+        }
+        note(&format!(
+            "wrote comparison.{{txt,json,csv}} and {} figure and data files to {}",
+            r.files.len(),
+            dir.display()
+        ));
+    }
+    if !r.core_check.is_empty() {
+        let worst = r
+            .core_check
+            .iter()
+            .map(|c| (c.4 - c.5).abs())
+            .fold(0.0, f64::max);
+        let mut s = format!(
+            "core check: η of the maps ({} steps/cycle) against the reference at {} points: max |Δη| = {:.4} pp",
+            a.steps_per_cycle,
+            r.core_check.len(),
+            worst
+        );
+        if worst.is_nan() {
+            let _ = write!(s, " (a run failed)");
+        }
+        note(&s);
+    }
+    note(&format!(
+        "computed in {:.1} s ({:.1} s in total)",
+        r.compute_s,
+        started.elapsed().as_secs_f64()
+    ));
+    let text = match a.format {
+        PaperFormat::Table => table,
+        PaperFormat::Json => json_text(&r.rows)?,
+        PaperFormat::Csv => rows::csv(&r.rows),
+    };
+    emit(None, &text)
+}

@@ -1,0 +1,210 @@
+//! One case of the paper (model, loading, drive, load, diode, window) as deg settings, and how
+//! a row names its reading and its engine.
+
+use crate::model::PaperModel;
+use crate::settings::{
+    DiodeChoice, Engine, LoadingChoice, ModelChoice, Origin, Settings, Sourced, StressFormChoice,
+};
+
+/// The paper's λo, Λ, f, Rext, 1 kV battery with the ramp over T/2, and deg's choices of
+/// reading (diode law, window, stress form) and engine.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PaperCase {
+    /// HYP, VC or VE.
+    pub model: PaperModel,
+    /// Equibiaxial (the paper's main case) or uniaxial.
+    pub uniaxial: bool,
+    /// λo.
+    pub lambda_o: f64,
+    /// Λ.
+    pub amplitude: f64,
+    /// f, Hz.
+    pub frequency_hz: f64,
+    /// Rext, Ω.
+    pub rext_ohm: f64,
+    /// Ri, Ω (the paper's 100 GΩ; another value only for a labelled sensitivity).
+    pub ri_ohm: f64,
+    /// Diode law.
+    pub diode: DiodeChoice,
+    /// Start of the one-period energy window, s (the paper's 200 s).
+    pub window_start_s: f64,
+    /// Consistent electrostrictive stress instead of the paper's substituted one (VE only).
+    pub consistent_stress: bool,
+    /// Which solver.
+    pub engine: Engine,
+    /// Steps per period (the core's dt; the reference's sample grid).
+    pub steps_per_cycle: u32,
+    /// Reference tolerance.
+    pub rtol: f64,
+}
+
+/// The paper's leakage resistance Ri, Ω (section 2).
+pub const PAPER_RI_OHM: f64 = 100e9;
+
+/// Tolerance of the reference for the table rows (its error is then ~1e-8 relative,
+/// reference/mod.rs).
+pub const TABLE_RTOL: f64 = 1e-10;
+
+/// The stabilised window's start, s: 20 τ with τ = 2/(βμΓ̇) = 45.0 s (MODEL.md §5, §6),
+/// rounded to a whole number of periods of every frequency used (0.1, 1, 10 Hz).
+pub const STABILISED_WINDOW_S: f64 = 900.0;
+
+impl PaperCase {
+    /// The paper's standard case: λo = 3, Λ = 0.5, f = 1 Hz, Rext = 0.1 GΩ, equibiaxial, window
+    /// [200, 200 + T], no-reverse diode, on the reference at [`TABLE_RTOL`].
+    pub fn table(model: PaperModel) -> Self {
+        PaperCase {
+            model,
+            uniaxial: false,
+            lambda_o: 3.0,
+            amplitude: 0.5,
+            frequency_hz: 1.0,
+            rext_ohm: 1e8,
+            ri_ohm: PAPER_RI_OHM,
+            diode: DiodeChoice::NoReverse,
+            window_start_s: 200.0,
+            consistent_stress: false,
+            engine: Engine::Reference,
+            steps_per_cycle: 1000,
+            rtol: TABLE_RTOL,
+        }
+    }
+
+    /// The same case on the core at `steps_per_cycle`.
+    pub fn on_core(mut self, steps_per_cycle: u32) -> Self {
+        self.engine = Engine::Core;
+        self.steps_per_cycle = steps_per_cycle;
+        self
+    }
+
+    /// The settings of this case (as `deg cycle` flags would give them).
+    pub fn settings(&self) -> Settings {
+        let o = || Origin::Preset("paper".into());
+        let f = |v: f64| Some(Sourced::new(v, o()));
+        Settings {
+            model: Some(Sourced::new(
+                match self.model {
+                    PaperModel::Hyp => ModelChoice::Hyp,
+                    PaperModel::Vc => ModelChoice::Vc,
+                    PaperModel::Ve => ModelChoice::Ve,
+                },
+                o(),
+            )),
+            loading: Some(Sourced::new(
+                if self.uniaxial {
+                    LoadingChoice::Uniaxial
+                } else {
+                    LoadingChoice::Equibiaxial
+                },
+                o(),
+            )),
+            lambda_o: f(self.lambda_o),
+            amplitude: f(self.amplitude),
+            frequency_hz: f(self.frequency_hz),
+            battery_v: f(1000.0),
+            rext_ohm: f(self.rext_ohm),
+            ri_ohm: f(self.ri_ohm),
+            diode: Some(Sourced::new(self.diode, o())),
+            stress_form: Some(Sourced::new(
+                if self.consistent_stress {
+                    StressFormChoice::Consistent
+                } else {
+                    StressFormChoice::Substituted
+                },
+                o(),
+            )),
+            window_start_s: f(self.window_start_s),
+            steps_per_cycle: Some(Sourced::new(self.steps_per_cycle, o())),
+            engine: Some(Sourced::new(self.engine, o())),
+            rtol: f(self.rtol),
+            ..Settings::default()
+        }
+    }
+
+    /// "no-reverse diode, window [200, 210] s" (+ the stress form when it is not the paper's).
+    pub fn reading(&self) -> String {
+        let t = 1.0 / self.frequency_hz;
+        let mut s = format!(
+            "{} diode, window [{}, {}] s",
+            diode_name(self.diode),
+            fmt_time(self.window_start_s),
+            fmt_time(self.window_start_s + t)
+        );
+        if self.window_start_s >= STABILISED_WINDOW_S {
+            s.push_str(" (stabilised)");
+        }
+        if self.consistent_stress {
+            s.push_str(", consistent stress");
+        }
+        if self.ri_ohm != PAPER_RI_OHM {
+            s.push_str(&format!(
+                ", sensitivity: Ri = {} GΩ (the paper's is 100)",
+                self.ri_ohm * 1e-9
+            ));
+        }
+        s
+    }
+
+    /// "reference, rtol 1e-10" or "core f64, 200 steps/cycle".
+    pub fn engine_label(&self) -> String {
+        engine_label(self.engine, self.steps_per_cycle, self.rtol)
+    }
+
+    /// The `deg cycle` command that computes this case.
+    pub fn command(&self) -> String {
+        let mut c = format!(
+            "deg cycle --model {} --loading {} --lambda-o {} --amplitude {} --frequency {} --rext {:e} --diode {}",
+            model_name(self.model).to_lowercase(),
+            if self.uniaxial { "uniaxial" } else { "equibiaxial" },
+            self.lambda_o,
+            self.amplitude,
+            self.frequency_hz,
+            self.rext_ohm,
+            diode_name(self.diode),
+        );
+        if self.window_start_s != 200.0 {
+            c.push_str(&format!(" --window-start {}", self.window_start_s));
+        }
+        if self.consistent_stress {
+            c.push_str(" --stress-form consistent");
+        }
+        if self.ri_ohm != PAPER_RI_OHM {
+            c.push_str(&format!(" --ri {:e}", self.ri_ohm));
+        }
+        match self.engine {
+            Engine::Reference => c.push_str(&format!(" --engine reference --rtol {:e}", self.rtol)),
+            Engine::Core => c.push_str(&format!(" --steps-per-cycle {}", self.steps_per_cycle)),
+        }
+        c
+    }
+}
+
+/// "reference, rtol 1e-10" or "core f64, 200 steps/cycle".
+pub fn engine_label(engine: Engine, steps_per_cycle: u32, rtol: f64) -> String {
+    match engine {
+        Engine::Reference => format!("reference, rtol {rtol:e}"),
+        Engine::Core => format!("core f64, {steps_per_cycle} steps/cycle"),
+    }
+}
+
+/// "shockley" or "no-reverse".
+pub fn diode_name(d: DiodeChoice) -> &'static str {
+    match d {
+        DiodeChoice::Shockley => "shockley",
+        DiodeChoice::NoReverse => "no-reverse",
+    }
+}
+
+/// "HYP", "VC", "VE".
+pub fn model_name(m: PaperModel) -> &'static str {
+    match m {
+        PaperModel::Hyp => "HYP",
+        PaperModel::Vc => "VC",
+        PaperModel::Ve => "VE",
+    }
+}
+
+/// 200 → "200", 200.5 → "200.5", 200.1 → "200.1".
+pub fn fmt_time(t: f64) -> String {
+    crate::paper::figure::trim_number(&format!("{t:.6}"))
+}

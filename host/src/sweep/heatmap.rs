@@ -1,0 +1,375 @@
+//! A heat map with contour lines of a quantity on a rectangular grid (e.g. η over f and Rext,
+//! the paper's Fig. Efficiency_EquiBiaxial_3Dplot drawn from above), as SVG and PNG.
+//!
+//! Each grid node is drawn as a cell that reaches halfway to its neighbours (in the axis'
+//! drawing coordinate: log10 of the value on a logarithmic axis). Contours are traced by
+//! marching squares on the nodes with linear interpolation along the cell edges (in drawing
+//! coordinates); a saddle cell is resolved by the mean of its four corners. The zero contour is
+//! drawn bold. Cells whose value is not finite are left grey and break the contours.
+
+use crate::paper::figure::{cartesian, nice_ticks, trim_number, Axis, DrawResult, Paint};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// A quantity sampled on a grid: `z[j][i]` at (`xs[i]`, `ys[j]`).
+#[derive(Clone, Debug)]
+pub struct HeatMap {
+    /// Caption.
+    pub title: String,
+    /// Horizontal axis label and scale (its range is set from the nodes).
+    pub x: Axis,
+    /// Vertical axis label and scale.
+    pub y: Axis,
+    /// Node positions along x, ascending, data units.
+    pub xs: Vec<f64>,
+    /// Node positions along y, ascending, data units.
+    pub ys: Vec<f64>,
+    /// Values, row j (y) by column i (x).
+    pub z: Vec<Vec<f64>>,
+    /// Colour-bar label with unit, e.g. "η [%]".
+    pub z_label: String,
+    /// Colour scale range; `None`: the data's, with negative values clipped at −max when the
+    /// data has both signs and the negative side is larger (noted on the bar).
+    pub color_range: Option<(f64, f64)>,
+    /// Contour levels; `None`: about 8 round values over the colour range, and 0.
+    pub levels: Option<Vec<f64>>,
+    /// Pixel size.
+    pub size: (u32, u32),
+}
+
+/// A contour segment in drawing coordinates.
+pub type Segment = ((f64, f64), (f64, f64));
+
+/// The marching-squares segments of the level `c` over nodes (`cx`, `cy`) (drawing
+/// coordinates) with values `z[j][i]`.
+pub fn contour(cx: &[f64], cy: &[f64], z: &[Vec<f64>], c: f64) -> Vec<Segment> {
+    let mut out = vec![];
+    for j in 0..cy.len().saturating_sub(1) {
+        for i in 0..cx.len().saturating_sub(1) {
+            let corners = [
+                (cx[i], cy[j], z[j][i]),
+                (cx[i + 1], cy[j], z[j][i + 1]),
+                (cx[i + 1], cy[j + 1], z[j + 1][i + 1]),
+                (cx[i], cy[j + 1], z[j + 1][i]),
+            ];
+            if corners.iter().any(|p| !p.2.is_finite()) {
+                continue;
+            }
+            let above = corners.map(|p| p.2 >= c);
+            // Crossing on edge k (corner k → corner k+1), if any.
+            let cross = |k: usize| -> Option<(f64, f64)> {
+                let (a, b) = (corners[k], corners[(k + 1) % 4]);
+                if above[k] == above[(k + 1) % 4] {
+                    return None;
+                }
+                let t = (c - a.2) / (b.2 - a.2);
+                Some((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)))
+            };
+            let e: Vec<(usize, (f64, f64))> =
+                (0..4).filter_map(|k| cross(k).map(|p| (k, p))).collect();
+            match e.len() {
+                2 => out.push((e[0].1, e[1].1)),
+                4 => {
+                    let centre = corners.iter().map(|p| p.2).sum::<f64>() / 4.0;
+                    let p = |k: usize| e[k].1;
+                    if (centre >= c) == above[0] {
+                        // The region of corner 0 joins corner 2 through the centre: the
+                        // contours cut off corners 1 (edges 0, 1) and 3 (edges 2, 3).
+                        out.push((p(0), p(1)));
+                        out.push((p(2), p(3)));
+                    } else {
+                        out.push((p(3), p(0)));
+                        out.push((p(1), p(2)));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    out
+}
+
+/// Cell edges in drawing coordinates: halfway between nodes, half a step beyond the ends.
+fn edges(c: &[f64]) -> Vec<f64> {
+    let n = c.len();
+    if n == 0 {
+        return vec![0.0, 1.0];
+    }
+    if n == 1 {
+        return vec![c[0] - 0.5, c[0] + 0.5];
+    }
+    let mut e = Vec::with_capacity(n + 1);
+    e.push(c[0] - 0.5 * (c[1] - c[0]));
+    for k in 0..n - 1 {
+        e.push(0.5 * (c[k] + c[k + 1]));
+    }
+    e.push(c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]));
+    e
+}
+
+/// Viridis, sampled at 9 points (matplotlib), for t in [0, 1].
+fn viridis(t: f64) -> RGBColor {
+    const V: [(u8, u8, u8); 9] = [
+        (68, 1, 84),
+        (71, 44, 122),
+        (59, 81, 139),
+        (44, 113, 142),
+        (33, 144, 141),
+        (39, 173, 129),
+        (92, 200, 99),
+        (170, 220, 50),
+        (253, 231, 37),
+    ];
+    interpolate(&V, t)
+}
+
+/// A diverging blue–white–red scale (ColorBrewer RdBu reversed), t in [0, 1], white at 0.5.
+fn diverging(t: f64) -> RGBColor {
+    const D: [(u8, u8, u8); 7] = [
+        (33, 102, 172),
+        (103, 169, 207),
+        (209, 229, 240),
+        (247, 247, 247),
+        (253, 219, 199),
+        (239, 138, 98),
+        (178, 24, 43),
+    ];
+    interpolate(&D, t)
+}
+
+fn interpolate(table: &[(u8, u8, u8)], t: f64) -> RGBColor {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (table.len() - 1) as f64;
+    let k = (x.floor() as usize).min(table.len() - 2);
+    let f = x - k as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (table[k], table[k + 1]);
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+impl HeatMap {
+    /// The colour range and whether values below it were clipped.
+    pub fn scale(&self) -> ((f64, f64), bool) {
+        let finite = self.z.iter().flatten().copied().filter(|v| v.is_finite());
+        let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+        if let Some(r) = self.color_range {
+            return (r, lo < r.0);
+        }
+        if !lo.is_finite() {
+            return ((0.0, 1.0), false);
+        }
+        if hi <= lo {
+            return ((lo - 0.5, hi + 0.5), false);
+        }
+        if lo < 0.0 && hi > 0.0 && -lo > hi {
+            return ((-hi, hi), true);
+        }
+        ((lo, hi), false)
+    }
+
+    /// The colour of a value under the scale.
+    fn color(&self, v: f64, (lo, hi): (f64, f64)) -> RGBColor {
+        if !v.is_finite() {
+            return RGBColor(190, 190, 190);
+        }
+        if lo < 0.0 && hi > 0.0 {
+            // Diverging, white at 0, both signs on the same scale (so that a small negative
+            // value stays pale; the bold zero contour marks the sign change).
+            let m = hi.max(-lo);
+            diverging(0.5 + 0.5 * (v / m).clamp(-1.0, 1.0))
+        } else {
+            viridis((v - lo) / (hi - lo))
+        }
+    }
+
+    /// The contour levels.
+    pub fn contour_levels(&self) -> Vec<f64> {
+        if let Some(l) = &self.levels {
+            return l.clone();
+        }
+        let ((lo, hi), _) = self.scale();
+        let mut levels = nice_ticks(lo, hi, 8);
+        if lo < 0.0 && hi > 0.0 && !levels.contains(&0.0) {
+            levels.push(0.0);
+        }
+        levels.retain(|l| *l > lo && *l < hi || *l == 0.0);
+        levels
+    }
+}
+
+impl Paint for HeatMap {
+    fn size(&self) -> (u32, u32) {
+        self.size
+    }
+
+    fn paint<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult {
+        let (w, _) = root.dim_in_pixel();
+        let (main, bar) = root.split_horizontally(w.saturating_sub(120));
+        let cx: Vec<f64> = self.xs.iter().map(|&v| self.x.to_coord(v)).collect();
+        let cy: Vec<f64> = self.ys.iter().map(|&v| self.y.to_coord(v)).collect();
+        let (ex, ey) = (edges(&cx), edges(&cy));
+        let from = |c: f64, log: bool| if log { 10f64.powf(c) } else { c };
+        let mut x = self.x.clone();
+        x.range = (from(ex[0], x.log), from(ex[ex.len() - 1], x.log));
+        let mut y = self.y.clone();
+        y.range = (from(ey[0], y.log), from(ey[ey.len() - 1], y.log));
+        let (range, clipped) = self.scale();
+
+        let mut ctx = cartesian(&main, &self.title, &x, &y, 0)?;
+        let mut cells = Vec::with_capacity(cx.len() * cy.len());
+        for (j, row) in self.z.iter().enumerate().take(cy.len()) {
+            for (i, &v) in row.iter().enumerate().take(cx.len()) {
+                cells.push(Rectangle::new(
+                    [(ex[i], ey[j]), (ex[i + 1], ey[j + 1])],
+                    self.color(v, range).filled(),
+                ));
+            }
+        }
+        ctx.draw_series(cells).map_err(|e| e.to_string())?;
+        for level in self.contour_levels() {
+            let segs = contour(&cx, &cy, &self.z, level);
+            if segs.is_empty() {
+                continue;
+            }
+            let style = if level == 0.0 {
+                ShapeStyle::from(&BLACK).stroke_width(3)
+            } else {
+                ShapeStyle::from(&RGBColor(40, 40, 40)).stroke_width(1)
+            };
+            ctx.draw_series(
+                segs.iter()
+                    .map(|&(a, b)| PathElement::new(vec![a, b], style)),
+            )
+            .map_err(|e| e.to_string())?;
+            // One label per level, on the segment nearest the middle of the map.
+            let mid = (
+                0.5 * (ex[0] + ex[ex.len() - 1]),
+                0.5 * (ey[0] + ey[ey.len() - 1]),
+            );
+            let near = segs
+                .iter()
+                .map(|&(a, b)| (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1)))
+                .min_by(|p, q| {
+                    let d = |r: &(f64, f64)| (r.0 - mid.0).powi(2) + (r.1 - mid.1).powi(2);
+                    d(p).total_cmp(&d(q))
+                });
+            if let Some(p) = near {
+                ctx.draw_series(std::iter::once(Text::new(
+                    trim_number(&format!("{level:.3}")),
+                    p,
+                    ("sans-serif", 13).into_font().color(&BLACK),
+                )))
+                .map_err(|e| e.to_string())?;
+            }
+        }
+
+        // Colour bar.
+        let label = if clipped {
+            format!(
+                "{} (clipped below {})",
+                self.z_label,
+                trim_number(&format!("{:.3}", range.0))
+            )
+        } else {
+            self.z_label.clone()
+        };
+        let mut bar_ctx = ChartBuilder::on(&bar)
+            .margin(10)
+            .margin_top(40)
+            .margin_bottom(55)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..1.0, range.0..range.1)
+            .map_err(|e| e.to_string())?;
+        bar_ctx
+            .configure_mesh()
+            .disable_x_mesh()
+            .disable_x_axis()
+            .disable_y_mesh()
+            .y_desc(label.as_str())
+            .y_label_formatter(&|v: &f64| trim_number(&format!("{v:.4}")))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        const SLICES: usize = 120;
+        let step = (range.1 - range.0) / SLICES as f64;
+        bar_ctx
+            .draw_series((0..SLICES).map(|k| {
+                let a = range.0 + k as f64 * step;
+                Rectangle::new(
+                    [(0.0, a), (1.0, a + step)],
+                    self.color(a + 0.5 * step, range).filled(),
+                )
+            }))
+            .map_err(|e| e.to_string())?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn contour_of_a_plane_is_a_straight_line() {
+        // z = x + y on a 3 × 3 grid: the level 2 runs from (2, 0) to (0, 2).
+        let c = [0.0, 1.0, 2.0];
+        let z: Vec<Vec<f64>> = c
+            .iter()
+            .map(|&y| c.iter().map(|&x| x + y).collect())
+            .collect();
+        let segs = contour(&c, &c, &z, 1.5);
+        assert!(!segs.is_empty());
+        for (a, b) in segs {
+            assert!((a.0 + a.1 - 1.5).abs() < 1e-12 && (b.0 + b.1 - 1.5).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn saddle_gives_two_segments_and_nan_cells_none() {
+        let c = [0.0, 1.0];
+        let z = vec![vec![1.0, -1.0], vec![-1.0, 1.0]];
+        assert_eq!(contour(&c, &c, &z, 0.0).len(), 2);
+        let z = vec![vec![1.0, f64::NAN], vec![-1.0, 1.0]];
+        assert!(contour(&c, &c, &z, 0.0).is_empty());
+    }
+
+    #[test]
+    fn draws_a_signed_map_on_log_axes() {
+        let xs: Vec<f64> = (0..7).map(|k| 0.1 * 10f64.powf(k as f64 / 3.0)).collect();
+        let ys: Vec<f64> = (0..9).map(|k| 1e6 * 10f64.powf(k as f64 * 0.75)).collect();
+        let z = ys
+            .iter()
+            .map(|y| {
+                xs.iter()
+                    .map(|x| 50.0 - 20.0 * (y.log10() - 9.0).powi(2) + x)
+                    .collect()
+            })
+            .collect();
+        let map = HeatMap {
+            title: "η".into(),
+            x: Axis::log("f [Hz]", (0.1, 10.0)),
+            y: Axis::log("Rext [Ω]", (1e6, 1e12)),
+            xs,
+            ys,
+            z,
+            z_label: "η [%]".into(),
+            color_range: None,
+            levels: None,
+            size: (800, 600),
+        };
+        let ((lo, hi), clipped) = map.scale();
+        assert!(clipped && lo == -hi);
+        assert!(map.contour_levels().contains(&0.0));
+        let dir = tempfile::tempdir().unwrap();
+        let files = crate::paper::figure::write(dir.path(), "map", &map).unwrap();
+        let svg = std::fs::read_to_string(&files[0]).unwrap();
+        assert!(svg.contains("Rext [Ω]") && svg.contains("clipped"));
+    }
+}

@@ -1,0 +1,591 @@
+//! Many cases at once: one cycle's metrics for every point of a grid over one or two
+//! parameters, computed in parallel (rayon) with a progress bar.
+//!
+//! Each point is an ordinary `deg cycle` case: the base settings (defaults ← preset ← files ←
+//! flags) with the swept parameters set on top, resolved and checked like a flag, and run on
+//! the scenario's engine over its energy window [window_start, window_start + 1/f] (MODEL.md
+//! §6–7). The metrics are those of [`CycleMetrics`] (kJ/m³ per V0, η a fraction) plus the
+//! smallest in-plane nominal stress over the window, min(S1, S2) in Pa (sampled at every core
+//! step of the window; the reference is sampled at the same times).
+
+pub mod heatmap;
+
+use crate::case::Case;
+use crate::cli::args::si_number;
+use crate::error::HostError;
+use crate::progress::Progress;
+use crate::report::CycleMetrics;
+use crate::settings::{Engine, Origin, Settings, Sourced};
+use crate::simulation::{self, Grid, Request};
+use clap::ValueEnum;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// A numeric parameter that can be swept (the flag of the same name, SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Param {
+    /// Excitation frequency f, Hz (`--frequency`).
+    Frequency,
+    /// Load resistance Rext, Ω (`--rext`).
+    Rext,
+    /// Stretch amplitude Λ (`--amplitude`).
+    Amplitude,
+    /// Mean stretch λo (`--lambda-o`).
+    LambdaO,
+    /// Battery voltage φo, V (`--battery`).
+    Battery,
+    /// Battery ramp duration, s (`--ramp`).
+    Ramp,
+    /// Electrode resistance Rs, Ω (`--rs`).
+    Rs,
+    /// Leakage resistance Ri, Ω (`--ri`).
+    Ri,
+    /// Shear modulus μ, Pa (`--mu`).
+    Mu,
+    /// Constant relative permittivity ε_r (`--eps-r`).
+    EpsR,
+    /// Diode saturation current Is, A (`--diode-is`).
+    DiodeIs,
+    /// Diode ideality factor n (`--diode-n`).
+    DiodeN,
+    /// Diode thermal voltage vT, V (`--diode-vt`).
+    DiodeVt,
+    /// Membrane side L0, m (`--side`).
+    Side,
+    /// Membrane thickness H0, m (`--thickness`).
+    Thickness,
+    /// Start of the energy window, s (`--window-start`).
+    WindowStart,
+}
+
+impl Param {
+    /// The parameter's name on the command line (and in CSV headers).
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::Frequency => "frequency",
+            Param::Rext => "rext",
+            Param::Amplitude => "amplitude",
+            Param::LambdaO => "lambda-o",
+            Param::Battery => "battery",
+            Param::Ramp => "ramp",
+            Param::Rs => "rs",
+            Param::Ri => "ri",
+            Param::Mu => "mu",
+            Param::EpsR => "eps-r",
+            Param::DiodeIs => "diode-is",
+            Param::DiodeN => "diode-n",
+            Param::DiodeVt => "diode-vt",
+            Param::Side => "side",
+            Param::Thickness => "thickness",
+            Param::WindowStart => "window-start",
+        }
+    }
+
+    /// The CSV column name (with the SI unit).
+    pub fn column(self) -> &'static str {
+        match self {
+            Param::Frequency => "frequency_hz",
+            Param::Rext => "rext_ohm",
+            Param::Amplitude => "amplitude",
+            Param::LambdaO => "lambda_o",
+            Param::Battery => "battery_v",
+            Param::Ramp => "ramp_s",
+            Param::Rs => "rs_ohm",
+            Param::Ri => "ri_ohm",
+            Param::Mu => "mu_pa",
+            Param::EpsR => "eps_r",
+            Param::DiodeIs => "diode_is_a",
+            Param::DiodeN => "diode_n",
+            Param::DiodeVt => "diode_vt_v",
+            Param::Side => "side_m",
+            Param::Thickness => "thickness_m",
+            Param::WindowStart => "window_start_s",
+        }
+    }
+
+    /// Axis label with unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Param::Frequency => "f [Hz]",
+            Param::Rext => "Rext [Ω]",
+            Param::Amplitude => "Λ [–]",
+            Param::LambdaO => "λo [–]",
+            Param::Battery => "φo [V]",
+            Param::Ramp => "ramp [s]",
+            Param::Rs => "Rs [Ω]",
+            Param::Ri => "Ri [Ω]",
+            Param::Mu => "μ [Pa]",
+            Param::EpsR => "ε_r [–]",
+            Param::DiodeIs => "Is [A]",
+            Param::DiodeN => "n [–]",
+            Param::DiodeVt => "vT [V]",
+            Param::Side => "L0 [m]",
+            Param::Thickness => "H0 [m]",
+            Param::WindowStart => "window start [s]",
+        }
+    }
+
+    /// Sets the parameter in `s` to `value`, as if given by the flag `flag` (so that a bad
+    /// value is reported at it).
+    pub fn apply(self, s: &mut Settings, value: f64, flag: &'static str) {
+        let v = Some(Sourced::new(value, Origin::Flag(flag)));
+        match self {
+            Param::Frequency => s.frequency_hz = v,
+            Param::Rext => s.rext_ohm = v,
+            Param::Amplitude => s.amplitude = v,
+            Param::LambdaO => s.lambda_o = v,
+            Param::Battery => s.battery_v = v,
+            Param::Ramp => s.ramp_s = v,
+            Param::Rs => s.rs_ohm = v,
+            Param::Ri => s.ri_ohm = v,
+            Param::Mu => s.mu_pa = v,
+            Param::EpsR => s.eps_r = v,
+            Param::DiodeIs => s.diode_is_a = v,
+            Param::DiodeN => s.diode_n = v,
+            Param::DiodeVt => s.diode_vt_v = v,
+            Param::Side => s.side_m = v,
+            Param::Thickness => s.thickness_m = v,
+            Param::WindowStart => s.window_start_s = v,
+        }
+    }
+}
+
+/// The values of one swept parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepAxis {
+    /// Which parameter.
+    pub param: Param,
+    /// Its values, SI units, in the order given.
+    pub values: Vec<f64>,
+    /// Spaced logarithmically (drawn on a log axis).
+    pub log: bool,
+}
+
+impl SweepAxis {
+    /// `n` values from `a` to `b`, geometric (`log`, both > 0) or arithmetic.
+    pub fn range(param: Param, a: f64, b: f64, n: usize, log: bool) -> Self {
+        let values = (0..n)
+            .map(|k| {
+                let t = if n > 1 {
+                    k as f64 / (n - 1) as f64
+                } else {
+                    0.0
+                };
+                if log {
+                    a * (b / a).powf(t)
+                } else {
+                    a + t * (b - a)
+                }
+            })
+            .collect();
+        SweepAxis { param, values, log }
+    }
+}
+
+/// Parses `NAME=START:STOP:N[:log|:lin]` or `NAME=V1,V2,…` (numbers with SI prefixes, e.g.
+/// `rext=1M:1T:25:log`, `amplitude=0.1,0.25,0.5`).
+pub fn parse_axis(text: &str) -> Result<SweepAxis, String> {
+    let names = || {
+        Param::value_variants()
+            .iter()
+            .map(|p| p.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let (name, spec) = text.split_once('=').ok_or_else(|| {
+        format!(
+            "`{text}`: expected NAME=START:STOP:N[:log] or NAME=V1,V2,... (NAME one of {})",
+            names()
+        )
+    })?;
+    let param = Param::from_str(name.trim(), true)
+        .map_err(|_| format!("`{name}` is not a sweepable parameter (one of {})", names()))?;
+    if spec.contains(':') {
+        let parts: Vec<&str> = spec.split(':').collect();
+        if !(3..=4).contains(&parts.len()) {
+            return Err(format!(
+                "`{spec}`: expected START:STOP:N or START:STOP:N:log"
+            ));
+        }
+        let a = si_number(parts[0])?;
+        let b = si_number(parts[1])?;
+        let n: usize = parts[2]
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{}`: the number of points must be an integer", parts[2]))?;
+        if n == 0 || n > 10_000 {
+            return Err(format!("{n} points: expected 1 … 10000"));
+        }
+        let log = match parts.get(3).map(|s| s.trim()) {
+            None | Some("lin") => false,
+            Some("log") => true,
+            Some(other) => return Err(format!("`{other}`: expected `log` or `lin`")),
+        };
+        if log && !(a > 0.0 && b > 0.0) {
+            return Err(format!("`{spec}`: a log range needs START and STOP > 0"));
+        }
+        Ok(SweepAxis::range(param, a, b, n, log))
+    } else {
+        let values = spec
+            .split(',')
+            .map(si_number)
+            .collect::<Result<Vec<f64>, String>>()?;
+        if values.is_empty() {
+            return Err("no values".into());
+        }
+        let log = values.len() > 2
+            && values.iter().all(|v| *v > 0.0)
+            && values.windows(2).all(|w| w[1] > w[0])
+            && {
+                let (a, b) = (values[0], values[values.len() - 1]);
+                b / a >= 100.0
+            };
+        Ok(SweepAxis { param, values, log })
+    }
+}
+
+/// One case's results (SI inside; metrics at the output edge in kJ/m³).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointResult {
+    /// The window's metrics: kJ/m³ per V0, η a fraction.
+    pub metrics: CycleMetrics,
+    /// min(S1, S2) over the window, Pa (< 0: wrinkling).
+    pub min_stress_pa: f64,
+    /// The energy window, s.
+    pub window_s: (f64, f64),
+    /// The engine that ran it.
+    pub engine: Engine,
+    /// Warnings (the core's notable status bits).
+    pub warnings: Vec<String>,
+}
+
+/// Runs one case (`deg cycle` on these settings) and returns its window's metrics and the
+/// smallest in-plane stress over the window.
+pub fn evaluate(settings: &Settings) -> Result<PointResult, HostError> {
+    let case = Case::cosine(settings)?;
+    let window = case.window()?;
+    let steps = case.steps()?;
+    let sc = &case.scenario;
+    let request = Request {
+        spec: &sc.spec,
+        excitation: case.excitation(),
+        dt_s: case.dt_s(),
+        steps,
+        windows: vec![window],
+        grids: vec![Grid {
+            start: window.start,
+            end: window.end,
+            every: 1,
+        }],
+        cycles: false,
+    };
+    let outcome = simulation::run(
+        &request,
+        sc.engine,
+        sc.precision,
+        sc.rtol,
+        &Progress::hidden(),
+    )?;
+    let min_stress_pa = outcome.samples[0]
+        .iter()
+        .map(|s| s.stress_1_pa.min(s.stress_2_pa))
+        .fold(f64::INFINITY, f64::min);
+    Ok(PointResult {
+        metrics: CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3()),
+        min_stress_pa,
+        window_s: window.times(case.dt_s()),
+        engine: sc.engine,
+        warnings: case.warnings(&outcome),
+    })
+}
+
+/// `f` over `items` in parallel, in order, with a bar of `items.len()` steps labelled `label`.
+pub fn par_map<T: Sync, R: Send>(
+    items: &[T],
+    progress: &Progress,
+    label: &'static str,
+    f: impl Fn(&T) -> R + Sync,
+) -> Vec<R> {
+    let done = AtomicU64::new(0);
+    progress.start(items.len() as u64, label);
+    let out = items
+        .par_iter()
+        .map(|item| {
+            let r = f(item);
+            progress.set(done.fetch_add(1, Ordering::Relaxed) + 1);
+            r
+        })
+        .collect();
+    progress.finish();
+    out
+}
+
+/// One grid point of a sweep.
+#[derive(Clone, Debug)]
+pub struct Point {
+    /// The x value (SI).
+    pub x: f64,
+    /// The y value (SI), if the sweep has a second axis.
+    pub y: Option<f64>,
+    /// The case's result, or why it failed.
+    pub result: Result<PointResult, String>,
+}
+
+/// Runs `base` with every combination of the axes' values (x varies fastest). The base case
+/// and the first point are checked before the parallel run, so that a bad setting is a usage
+/// error rather than a grid of failures.
+pub fn run(
+    base: &Settings,
+    x: &SweepAxis,
+    y: Option<&SweepAxis>,
+    progress: &Progress,
+) -> Result<Vec<Point>, HostError> {
+    let ys: Vec<Option<f64>> = match y {
+        Some(a) => a.values.iter().map(|&v| Some(v)).collect(),
+        None => vec![None],
+    };
+    let points: Vec<(f64, Option<f64>)> = ys
+        .iter()
+        .flat_map(|&yv| x.values.iter().map(move |&xv| (xv, yv)))
+        .collect();
+    let settings_of = |&(xv, yv): &(f64, Option<f64>)| {
+        let mut s = base.clone();
+        x.param.apply(&mut s, xv, "--x");
+        if let (Some(a), Some(v)) = (y, yv) {
+            a.param.apply(&mut s, v, "--y");
+        }
+        s
+    };
+    // Every point must resolve (values in range, windows inside the runs) before anything runs.
+    for p in &points {
+        let case = Case::cosine(&settings_of(p))?;
+        case.window()?;
+    }
+    let results = par_map(&points, progress, "sweep", |p| {
+        evaluate(&settings_of(p)).map_err(|e| e.to_string())
+    });
+    Ok(points
+        .into_iter()
+        .zip(results)
+        .map(|((x, y), result)| Point { x, y, result })
+        .collect())
+}
+
+/// What a heat map or a column shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Quantity {
+    /// η = ΔE/(E_in + W_mech), in % on the map.
+    Eta,
+    /// ΔE = E_out − E_in, kJ/m³.
+    DeltaE,
+    /// E_in, kJ/m³.
+    EIn,
+    /// E_out, kJ/m³.
+    EOut,
+    /// W_mech, kJ/m³.
+    WMech,
+    /// E_C, kJ/m³.
+    EC,
+    /// D_v (viscous), kJ/m³.
+    DViscous,
+    /// D_Ri (leakage), kJ/m³.
+    DRi,
+    /// D_D (diode), kJ/m³.
+    DDiode,
+    /// D_Rs (electrodes), kJ/m³.
+    DRs,
+    /// min(S1, S2) over the window, kPa.
+    MinStress,
+}
+
+impl Quantity {
+    /// The value to draw (η in %, stress in kPa, energies in kJ/m³).
+    pub fn of(self, r: &PointResult) -> f64 {
+        let m = &r.metrics;
+        match self {
+            Quantity::Eta => 100.0 * m.eta,
+            Quantity::DeltaE => m.delta_e,
+            Quantity::EIn => m.e_in,
+            Quantity::EOut => m.e_out,
+            Quantity::WMech => m.w_mech,
+            Quantity::EC => m.e_c,
+            Quantity::DViscous => m.d_viscous,
+            Quantity::DRi => m.d_ri,
+            Quantity::DDiode => m.d_diode,
+            Quantity::DRs => m.d_rs,
+            Quantity::MinStress => 1e-3 * r.min_stress_pa,
+        }
+    }
+
+    /// Label with unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Quantity::Eta => "η [%]",
+            Quantity::DeltaE => "ΔE/V0 [kJ/m³]",
+            Quantity::EIn => "E_in/V0 [kJ/m³]",
+            Quantity::EOut => "E_out/V0 [kJ/m³]",
+            Quantity::WMech => "W_mech/V0 [kJ/m³]",
+            Quantity::EC => "E_C/V0 [kJ/m³]",
+            Quantity::DViscous => "D_v/V0 [kJ/m³]",
+            Quantity::DRi => "D_Ri/V0 [kJ/m³]",
+            Quantity::DDiode => "D_D/V0 [kJ/m³]",
+            Quantity::DRs => "D_Rs/V0 [kJ/m³]",
+            Quantity::MinStress => "min S [kPa]",
+        }
+    }
+
+    /// The name used in file names.
+    pub fn name(self) -> String {
+        self.to_possible_value()
+            .map(|p| p.get_name().to_string())
+            .unwrap_or_default()
+    }
+}
+
+/// The CSV of a sweep: the swept parameters, the metrics (kJ/m³, η a fraction),
+/// min_stress_pa, the window and the engine, and the error of a failed point.
+pub fn csv(points: &[Point], x: &SweepAxis, y: Option<&SweepAxis>) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    s.push_str(x.param.column());
+    if let Some(a) = y {
+        let _ = write!(s, ",{}", a.param.column());
+    }
+    for k in crate::report::KEYS {
+        let _ = write!(s, ",{k}");
+    }
+    s.push_str(",min_stress_pa,window_start_s,window_end_s,engine,error\n");
+    for p in points {
+        let _ = write!(s, "{:e}", p.x);
+        if let Some(v) = p.y {
+            let _ = write!(s, ",{v:e}");
+        }
+        match &p.result {
+            Ok(r) => {
+                for v in r.metrics.values() {
+                    let _ = write!(s, ",{v:.9e}");
+                }
+                let engine = match r.engine {
+                    Engine::Core => "core",
+                    Engine::Reference => "reference",
+                };
+                let _ = writeln!(
+                    s,
+                    ",{:.6e},{},{},{engine},",
+                    r.min_stress_pa, r.window_s.0, r.window_s.1
+                );
+            }
+            Err(e) => {
+                for _ in 0..crate::report::KEYS.len() + 4 {
+                    s.push(',');
+                }
+                let _ = writeln!(s, ",\"{}\"", e.replace('"', "'"));
+            }
+        }
+    }
+    s
+}
+
+/// The heat map of `quantity` over a two-parameter sweep.
+pub fn heat_map(
+    points: &[Point],
+    x: &SweepAxis,
+    y: &SweepAxis,
+    quantity: Quantity,
+    title: &str,
+) -> heatmap::HeatMap {
+    use crate::paper::figure::Axis;
+    // Nodes must ascend for the cells and contours: sort the axes' values, look points up.
+    let mut xs = x.values.clone();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let mut ys = y.values.clone();
+    ys.sort_by(f64::total_cmp);
+    ys.dedup();
+    let value = |xv: f64, yv: f64| {
+        points
+            .iter()
+            .find(|p| p.x == xv && p.y == Some(yv))
+            .and_then(|p| p.result.as_ref().ok())
+            .map_or(f64::NAN, |r| quantity.of(r))
+    };
+    let z = ys
+        .iter()
+        .map(|&yv| xs.iter().map(|&xv| value(xv, yv)).collect())
+        .collect();
+    let axis = |a: &SweepAxis, v: &[f64]| {
+        let r = (v[0], v[v.len() - 1]);
+        if a.log {
+            Axis::log(a.param.label(), r)
+        } else {
+            Axis::linear(a.param.label(), r)
+        }
+    };
+    heatmap::HeatMap {
+        title: title.into(),
+        x: axis(x, &xs),
+        y: axis(y, &ys),
+        xs,
+        ys,
+        z,
+        z_label: quantity.label().into(),
+        color_range: None,
+        levels: None,
+        size: (950, 700),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axes_parse() {
+        let a = parse_axis("rext=1M:1T:7:log").unwrap();
+        assert_eq!(a.param, Param::Rext);
+        assert!(a.log);
+        assert_eq!(a.values.len(), 7);
+        assert!((a.values[3] - 1e9).abs() < 1e-3);
+        let b = parse_axis("amplitude=0.1,0.25,0.5").unwrap();
+        assert_eq!(b.values, vec![0.1, 0.25, 0.5]);
+        assert!(!b.log);
+        let c = parse_axis("lambda-o=1.8:4:12").unwrap();
+        assert!(!c.log && (c.values[11] - 4.0).abs() < 1e-12);
+        assert!(parse_axis("speed=1:2:3").unwrap_err().contains("frequency"));
+        assert!(parse_axis("rext=0:1G:3:log").is_err());
+        assert!(parse_axis("rext=1:2").is_err());
+        assert!(parse_axis("frequency").is_err());
+    }
+
+    #[test]
+    fn a_small_sweep_runs_in_parallel_and_writes_csv() {
+        let base = Settings {
+            steps_per_cycle: Some(Sourced::new(100, Origin::Flag("--steps-per-cycle"))),
+            window_start_s: Some(Sourced::new(5.0, Origin::Flag("--window-start"))),
+            ..Settings::default()
+        };
+        let x = parse_axis("frequency=1,2").unwrap();
+        let y = parse_axis("rext=0.1G,1G").unwrap();
+        let points = run(&base, &x, Some(&y), &Progress::hidden()).unwrap();
+        assert_eq!(points.len(), 4);
+        assert_eq!((points[1].x, points[1].y), (2.0, Some(1e8)));
+        for p in &points {
+            let r = p.result.as_ref().unwrap();
+            assert!(r.metrics.e_out > 0.0 && r.min_stress_pa.is_finite());
+        }
+        let text = csv(&points, &x, Some(&y));
+        assert_eq!(text.lines().count(), 5);
+        assert!(text.starts_with("frequency_hz,rext_ohm,e_in,"));
+        let map = heat_map(&points, &x, &y, Quantity::Eta, "t");
+        assert_eq!(map.z.len(), 2);
+        assert!(map.z[1][0].is_finite());
+    }
+
+    #[test]
+    fn a_bad_value_is_a_usage_error_at_the_axis() {
+        let x = parse_axis("rext=-1,1G").unwrap();
+        let e = run(&Settings::default(), &x, None, &Progress::hidden()).unwrap_err();
+        assert_eq!(e.exit_code(), 2, "{e}");
+        assert!(e.to_string().contains("--x"), "{e}");
+    }
+}
