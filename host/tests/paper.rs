@@ -1,0 +1,233 @@
+//! The paper reproduction (issue 4): a representative subset of MODEL.md §8 pinned against the
+//! paper, with the tolerances docs/paper-reproduction.md justifies, and the shape of the
+//! comparison (every published number has its row). The whole `deg paper` run takes about a
+//! minute on 2 cores; these tests take a few seconds.
+
+use deg_host::model::PaperModel;
+use deg_host::paper::cases::PaperCase;
+use deg_host::paper::published::{self, AMPLITUDE, CYCLE_PERFORMANCE};
+use deg_host::paper::{self, rows, LambdaSpec, Options, Registry, RootSpec};
+use deg_host::settings::{DiodeChoice, Engine};
+use deg_host::sweep::{self, PointResult};
+
+fn run(case: PaperCase) -> PointResult {
+    sweep::evaluate(&case.settings()).expect("run")
+}
+
+fn rel(deg: f64, paper: f64) -> f64 {
+    (deg - paper) / paper
+}
+
+/// Table CyclePerformance_Hyperelasticity, f = 1 Hz (HYP, VC, VE): reference at rtol 1e-10,
+/// no-reverse diode, window [200, 201] s. The document finds them within 0.33 % (VE W_mech)
+/// and 0.06 % otherwise; the acceptance criterion is 0.5 %.
+#[test]
+fn cycle_performance_at_1_hz_within_half_a_percent() {
+    for r in CYCLE_PERFORMANCE.iter().filter(|r| r.frequency_hz == 1.0) {
+        let m = run(PaperCase::table(r.model)).metrics;
+        for (name, deg, paper) in [
+            ("ΔE", m.delta_e, r.delta_e),
+            ("W_mech", m.w_mech, r.w_mech),
+            ("η", 100.0 * m.eta, r.eta_percent),
+        ] {
+            let d = rel(deg, paper);
+            assert!(
+                d.abs() < 5e-3,
+                "{:?} {name}: {deg} vs {paper} ({d:+.2e})",
+                r.model
+            );
+        }
+    }
+}
+
+/// Table CyclePerformance_amplitude (all rows at 1 Hz), ΔE at Λ = 0.5 against the table's own
+/// E_out − E_in (2.456; the printed 2.465 is a misprint, and is itself within 0.5 %: −0.33 %).
+#[test]
+fn cycle_performance_amplitude_within_half_a_percent() {
+    for r in &AMPLITUDE {
+        let m = run(PaperCase {
+            amplitude: r.amplitude,
+            ..PaperCase::table(PaperModel::Vc)
+        })
+        .metrics;
+        let delta_e = ((r.e_out - r.e_in) * 1e3).round() / 1e3;
+        for (name, deg, paper) in [
+            ("E_in", m.e_in, r.e_in),
+            ("E_out", m.e_out, r.e_out),
+            ("ΔE", m.delta_e, delta_e),
+            ("ΔE as printed", m.delta_e, r.delta_e),
+            ("W_mech", m.w_mech, r.w_mech),
+            ("η", 100.0 * m.eta, r.eta_percent),
+        ] {
+            let d = rel(deg, paper);
+            assert!(
+                d.abs() < 5e-3,
+                "Λ = {} {name}: {deg} vs {paper} ({d:+.2e})",
+                r.amplitude
+            );
+        }
+    }
+}
+
+/// The diode law of the tables: at 0.1 Hz the no-reverse law reproduces ΔE (+0.30 %), the
+/// Shockley law is 2.0 % low (the reverse current Is while the diode blocks).
+#[test]
+fn the_reverse_current_explains_the_shockley_deficit_at_0_1_hz() {
+    let base = PaperCase {
+        frequency_hz: 0.1,
+        ..PaperCase::table(PaperModel::Hyp)
+    };
+    let nr = run(base.clone()).metrics.delta_e;
+    let sh = run(PaperCase {
+        diode: DiodeChoice::Shockley,
+        ..base
+    })
+    .metrics
+    .delta_e;
+    assert!(rel(nr, 1.763).abs() < 5e-3, "no-reverse ΔE {nr}");
+    let d = rel(sh, 1.763);
+    assert!((-0.025..-0.015).contains(&d), "Shockley ΔE {sh}: {d:+.3e}");
+}
+
+/// The equal-capacitance efficiency of the text (HYP, equibiaxial, λo = 1.8, Λ = 0.1, 1 GΩ,
+/// 1 Hz): 15.16 % with the Shockley law (deg 15.160 %); the no-reverse law gives 15.78 %.
+#[test]
+fn equal_capacitance_efficiency_with_the_shockley_law() {
+    let (lambda_o, amplitude, eta) = published::EQUAL_CAP_EQUIBIAXIAL;
+    let case = PaperCase {
+        lambda_o,
+        amplitude,
+        rext_ohm: 1e9,
+        diode: DiodeChoice::Shockley,
+        ..PaperCase::table(PaperModel::Hyp)
+    };
+    let sh = 100.0 * run(case.clone()).metrics.eta;
+    assert!(rel(sh, eta).abs() < 1e-3, "Shockley η {sh}");
+    let nr = 100.0
+        * run(PaperCase {
+            diode: DiodeChoice::NoReverse,
+            ..case
+        })
+        .metrics
+        .eta;
+    assert!((0.03..0.05).contains(&rel(nr, eta)), "no-reverse η {nr}");
+}
+
+/// Table MaxLambda at λo = 3 (paper 0.69): deg finds 0.7362 (+6.7 %) on the stabilised cycle
+/// at 1 Hz, and 0.7092 (+2.8 %) when λv follows the printed evolution law — the documented
+/// deviation and the part of it the misprint accounts for.
+#[test]
+fn lambda_max_at_lambda_o_3_with_its_documented_deviation() {
+    let spec = LambdaSpec {
+        lambda_o: 3.0,
+        frequency_hz: 1.0,
+        diode: DiodeChoice::NoReverse,
+        warmup_s: None,
+        measure: deg_host::lambda_max::StressMeasure::Total,
+        tol: 1e-4,
+        law: deg_host::lambda_max::EvolutionLaw::Derived,
+        engine: Engine::Reference,
+        steps_per_cycle: 1000,
+    };
+    let r = paper::search_lambda(&spec).expect("search");
+    assert!(r.bracket.1 - r.bracket.0 <= 1e-4, "{:?}", r.bracket);
+    assert!(
+        (r.lambda_max - 0.7362).abs() < 5e-4,
+        "Λmax {}",
+        r.lambda_max
+    );
+    let d = rel(r.lambda_max, 0.69);
+    assert!((0.06..0.075).contains(&d), "{d:+.3e}");
+    assert!(
+        r.residual_lambda.abs() < 1e-5,
+        "not stabilised: {}",
+        r.residual_lambda
+    );
+    let printed = paper::search_lambda(&LambdaSpec {
+        law: deg_host::lambda_max::EvolutionLaw::Printed,
+        ..spec
+    })
+    .expect("search");
+    assert!(
+        (printed.lambda_max - 0.7092).abs() < 5e-4,
+        "printed-law Λmax {}",
+        printed.lambda_max
+    );
+}
+
+/// The sign change of η at high Rext (VC, λo = 3, Λ = 0.5, 1 Hz): paper about 300 GΩ, deg
+/// 159 GΩ (about half, as MODEL.md §8 reports of an independent reproduction).
+#[test]
+fn sign_change_of_eta_at_about_half_the_papers_rext() {
+    let root = paper::sign_change(&RootSpec {
+        case: PaperCase {
+            rtol: 1e-8,
+            ..PaperCase::table(PaperModel::Vc)
+        },
+        bracket: (1e9, 1e13),
+        tol_log10: 2e-3,
+    })
+    .expect("search");
+    let g = root.rext_ohm * 1e-9;
+    assert!((g - 159.0).abs() < 2.0, "η = 0 at {g} GΩ");
+}
+
+/// The maps come from the core at 200 steps per period; against the reference its η is within
+/// 0.02 percentage points at the map corners (docs/paper-reproduction.md): held here to 0.05 at
+/// two of them.
+#[test]
+fn the_core_is_accurate_enough_for_the_maps() {
+    for (model, f, rext) in [(PaperModel::Vc, 1.0, 1e9), (PaperModel::Ve, 10.0, 1e6)] {
+        let core = PaperCase {
+            frequency_hz: f,
+            rext_ohm: rext,
+            ..PaperCase::table(model)
+        }
+        .on_core(200);
+        let reference = PaperCase {
+            engine: Engine::Reference,
+            rtol: 1e-10,
+            ..core.clone()
+        };
+        let (c, r) = (run(core).metrics.eta, run(reference).metrics.eta);
+        assert!(
+            (100.0 * (c - r)).abs() < 0.05,
+            "{model:?} {f} Hz {rext:e} Ω: core {c} ref {r}"
+        );
+    }
+}
+
+/// Every number of MODEL.md §8 has its row, with the paper's value, an engine and a reading;
+/// the JSON rows carry the keys of the issue.
+#[test]
+fn every_published_number_has_a_row() {
+    let opts = Options::default();
+    let mut reg = Registry::default();
+    let ids = rows::register(&mut reg, &opts);
+    // Not computed: each row says so, but the structure is complete.
+    let rows = rows::build(&reg, &ids, &opts);
+    let primary = |table: &str| {
+        rows.iter()
+            .filter(|r| r.primary && r.table.starts_with(table))
+            .count()
+    };
+    assert_eq!(primary("CyclePerformance_Hyperelasticity"), 18);
+    assert_eq!(primary("CyclePerformance_amplitude"), 15);
+    assert_eq!(primary("MaxLambda"), 4);
+    assert_eq!(primary("equal capacitance"), 2);
+    assert_eq!(primary("efficiency differences"), 8);
+    assert_eq!(primary("uniaxial efficiency differences"), 4);
+    assert_eq!(primary("sign change"), 9);
+    for r in &rows {
+        assert!(!r.engine.is_empty() && !r.reading.is_empty(), "{r:?}");
+        assert!(r.note.contains("not computed"), "{r:?}");
+    }
+    let json: serde_json::Value = serde_json::to_value(&rows).unwrap();
+    for key in [
+        "table", "case", "quantity", "paper", "deg", "rel_diff", "engine", "reading",
+    ] {
+        assert!(json[0].get(key).is_some(), "key {key}");
+    }
+    let text = rows::text_table(&rows);
+    assert!(text.contains("MaxLambda") && text.contains("↳ alternative"));
+}
