@@ -4,7 +4,7 @@
 //! increase strictly, the stretch must lie within the core's limits
 //! [options.stretch_min, options.stretch_max] (default [0.2, 20]) and |battery_v| within
 //! options.battery_max_v; at least 2 data rows. Errors name `file:line` (1-based, the header is
-//! line 1) and the column.
+//! line 1) and the column. A UTF-8 byte-order mark and CRLF (Windows) line endings are accepted.
 //!
 //! Both engines see the trace through the same monotone cubic interpolant ([`Pchip`]): the core
 //! samples it at its fixed step, the reference integrates it. Time is measured from the first
@@ -70,13 +70,26 @@ pub fn parse(
         .flexible(true)
         .trim(csv::Trim::All)
         .from_reader(bytes);
+    let mut lines = Lines::new(bytes, false);
     let header = reader
         .headers()
-        .map_err(|e| err(1, format!("cannot read the header row: {e}")))?
+        .map_err(|e| {
+            err(
+                lines.of(e.position()),
+                format!(
+                    "cannot read the header row: {}",
+                    read_error(&e, &csv::StringRecord::new())
+                ),
+            )
+        })?
         .clone();
+    let header_line = lines.of(header.position());
     let expected = "a header row `time_s,stretch` with an optional `battery_v` column";
     if header.iter().all(str::is_empty) {
-        return Err(err(1, format!("the file is empty: expected {expected}")));
+        return Err(err(
+            header_line,
+            format!("the file is empty: expected {expected}"),
+        ));
     }
     let find = |name: &str| -> Result<Option<usize>, HostError> {
         let hits: Vec<usize> = (0..header.len()).filter(|&i| &header[i] == name).collect();
@@ -84,7 +97,7 @@ pub fn parse(
             [] => Ok(None),
             [i] => Ok(Some(*i)),
             _ => Err(err(
-                1,
+                header_line,
                 format!("column `{name}` appears {} times", hits.len()),
             )),
         }
@@ -94,7 +107,7 @@ pub fn parse(
         *slot = find(name)?.ok_or_else(|| {
             let found: Vec<&str> = header.iter().collect();
             err(
-                1,
+                header_line,
                 format!(
                     "missing column `{name}` (the header has: {}); expected {expected}",
                     found.join(", ")
@@ -117,22 +130,20 @@ pub fn parse(
         ));
     }
 
-    let mut time = Vec::new();
-    let mut stretch = Vec::new();
+    let mut time: Vec<f64> = Vec::new();
+    let mut stretch: Vec<f64> = Vec::new();
     let mut battery = Vec::new();
     let mut record = csv::StringRecord::new();
-    let mut last_line = 1;
+    let mut last_line = header_line;
     loop {
-        let more = reader.read_record(&mut record).map_err(|e| {
-            let line = e.position().map_or(last_line + 1, |p| p.line() as usize);
-            err(line, format!("unreadable row: {e}"))
-        })?;
+        let more = match reader.read_record(&mut record) {
+            Ok(more) => more,
+            Err(e) => return Err(err(lines.of(e.position()), read_error(&e, &header))),
+        };
         if !more {
             break;
         }
-        let line = record
-            .position()
-            .map_or(last_line + 1, |p| p.line() as usize);
+        let line = lines.of(record.position());
         last_line = line;
         if record.len() == 1 && record[0].is_empty() {
             continue; // a blank line
@@ -149,8 +160,9 @@ pub fn parse(
             ));
         }
         let value = |col: usize, name: &str, unit: &str| -> Result<f64, HostError> {
-            let text = &record[col];
-            let v: f64 = text.parse().map_err(|_| {
+            let raw = &record[col];
+            let text = shown(raw);
+            let v: f64 = raw.parse().map_err(|_| {
                 err(
                     line,
                     format!("column `{name}`: `{text}` is not a number (expected {unit})"),
@@ -176,6 +188,18 @@ pub fn parse(
                     ),
                 ));
             }
+            // Times are measured from the first row: the difference must still increase.
+            let t0 = time[0];
+            if t - t0 <= prev - t0 || !(t - t0).is_finite() {
+                return Err(err(
+                    line,
+                    format!(
+                        "column `time_s`: {t:e} s cannot be told from the previous row's {prev:e} \
+                         s once the first time {t0:e} s is subtracted (expected times whose \
+                         span and steps are representable: rescale the time column)"
+                    ),
+                ));
+            }
         }
         let l = value(stretch_col, "stretch", "a stretch λ > 0")?;
         if l <= 0.0 {
@@ -194,6 +218,7 @@ pub fn parse(
                 ),
             ));
         }
+        steep(&time, &stretch, t, l, "stretch", "").map_err(|m| err(line, m))?;
         if let Some(col) = battery_col {
             let b = value(col, "battery_v", "a voltage in V")?;
             if b.abs() > limits.battery_max_v {
@@ -205,17 +230,18 @@ pub fn parse(
                     ),
                 ));
             }
+            steep(&time, &battery, t, b, "battery_v", " V").map_err(|m| err(line, m))?;
             battery.push(b);
         }
         time.push(t);
         stretch.push(l);
     }
     if time.len() < 2 {
-        return Err(HostError::input(
-            path,
-            None,
+        return Err(err(
+            last_line,
             format!(
-                "{} data row(s): a trace needs at least 2 (after the header {})",
+                "{} data row(s) at the end of the file: a trace needs at least 2 (after the \
+                 header {})",
                 time.len(),
                 REQUIRED.join(",")
             ),
@@ -238,6 +264,117 @@ pub fn parse(
         span_s,
         warnings,
     })
+}
+
+/// The rate of change between the previous row and this one must be finite (a step of a
+/// few ulps between two times whose values differ overflows the interpolant's slopes).
+fn steep(
+    time: &[f64],
+    values: &[f64],
+    t: f64,
+    v: f64,
+    name: &str,
+    unit: &str,
+) -> Result<(), String> {
+    let (Some(&t0), Some(&t_prev), Some(&v_prev)) = (time.first(), time.last(), values.last())
+    else {
+        return Ok(());
+    };
+    let h = (t - t0) - (t_prev - t0); // the step the interpolant sees
+    let rate = (v - v_prev) / h;
+    if rate.is_finite() {
+        Ok(())
+    } else {
+        Err(format!(
+            "column `{name}`: the change from {v_prev}{unit} to {v}{unit} in {h:e} s since \
+             the previous row is too steep to interpolate (expected a finite rate of change)"
+        ))
+    }
+}
+
+/// The physical (1-based) line of each record of a CSV text. The csv crate's own line numbers
+/// are those of where reading the record began, which lags behind after blank lines, comment
+/// lines and CRLF line ends; its byte offsets are right up to the skipped bytes, which this
+/// skips again (line ends, blank lines, `#` comment lines if the reader takes comments, and a
+/// leading byte-order mark).
+pub(crate) struct Lines<'a> {
+    bytes: &'a [u8],
+    comments: bool,
+    /// A byte offset at a line start and its line.
+    at: usize,
+    line: usize,
+}
+
+impl<'a> Lines<'a> {
+    /// Lines of `bytes`; `comments`: the reader skips lines starting with `#`.
+    pub(crate) fn new(bytes: &'a [u8], comments: bool) -> Self {
+        Lines {
+            bytes,
+            comments,
+            at: 0,
+            line: 1,
+        }
+    }
+
+    /// The line of the record (or error) whose reading began at `position`.
+    pub(crate) fn of(&mut self, position: Option<&csv::Position>) -> usize {
+        let Some(p) = position else { return self.line };
+        let b = self.bytes;
+        let mut i = usize::try_from(p.byte()).unwrap_or(usize::MAX).min(b.len());
+        if i < 3 && b.starts_with(b"\xef\xbb\xbf") {
+            i = 3;
+        }
+        loop {
+            let line_start =
+                i == 0 || i == 3 && b.starts_with(b"\xef\xbb\xbf") || b[i - 1] == b'\n';
+            match b.get(i) {
+                Some(b'\r' | b'\n') => i += 1,
+                Some(b'#') if self.comments && line_start => {
+                    i = b[i..]
+                        .iter()
+                        .position(|&c| c == b'\n')
+                        .map_or(b.len(), |n| i + n + 1);
+                }
+                _ => break,
+            }
+        }
+        if i < self.at {
+            (self.at, self.line) = (0, 1);
+        }
+        self.line += b[self.at..i].iter().filter(|&&c| c == b'\n').count();
+        self.at = i;
+        self.line
+    }
+}
+
+/// A field as it is quoted in an error: control characters escaped, at most 40 characters.
+fn shown(text: &str) -> String {
+    let escaped: String = text.escape_debug().collect();
+    match escaped.char_indices().nth(40) {
+        Some((i, _)) => format!("{}…", &escaped[..i]),
+        None => escaped,
+    }
+}
+
+/// What a CSV reading error means, naming the column when known.
+fn read_error(e: &csv::Error, header: &csv::StringRecord) -> String {
+    match e.kind() {
+        csv::ErrorKind::Utf8 { err, .. } => {
+            let field = err.field();
+            match header.get(field) {
+                Some(name) => format!(
+                    "column `{}`: invalid UTF-8 (expected a text file in UTF-8)",
+                    shown(name)
+                ),
+                None => format!(
+                    "field {}: invalid UTF-8 (expected a text file in UTF-8)",
+                    field + 1
+                ),
+            }
+        }
+        csv::ErrorKind::Io(io) => format!("cannot read: {io}"),
+        _ => format!("unreadable row: {e}"),
+    }
 }
 
 #[cfg(test)]
@@ -298,6 +435,19 @@ mod tests {
         assert!(m.contains("at least 2"), "{m}");
         let m = message("");
         assert!(m.contains("empty"), "{m}");
+    }
+
+    #[test]
+    fn lines_are_physical_after_blank_lines_and_crlf() {
+        // The csv crate's own line numbers lag after blank lines and CRLF line ends.
+        let m = message("time_s,stretch\r\n0,2.5\r\n1,x\r\n");
+        assert!(m.starts_with("t.csv:3: column `stretch`: `x`"), "{m}");
+        let m = message("\n\ntime_s,stretch\n\n0,2.5\n\n\n1,x\n");
+        assert!(m.starts_with("t.csv:8: column `stretch`: `x`"), "{m}");
+        let m = message("\u{feff}time_s,stretch\r\n\r\n0,2.5\r\n1,2.6,3\r\n");
+        assert!(m.starts_with("t.csv:4: 3 fields"), "{m}");
+        let m = message("\n\ntime_s,lambda\n0,1\n");
+        assert!(m.starts_with("t.csv:3: missing column `stretch`"), "{m}");
     }
 
     #[test]
