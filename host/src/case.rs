@@ -10,6 +10,19 @@ use crate::trace::{self, Trace, TraceLimits};
 use deg_core::CycleSummary;
 use std::path::Path;
 
+/// The most steps a run may take: 10^10, about 20 minutes of the core at 130 ns per step (a
+/// longer run is almost certainly a typo in --duration or --dt, or a trace in the wrong unit).
+pub const MAX_STEPS: u64 = 10_000_000_000;
+
+/// A number of seconds for a message: plain when readable, else in exponent form.
+fn secs(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// A scenario and what drives it.
 pub struct Case {
     /// The model and run settings.
@@ -64,38 +77,67 @@ impl Case {
             return None;
         }
         let dt = self.dt_s();
+        // Saturating conversions: a huge window is caught by `steps` (MAX_STEPS).
         let start = (self.scenario.window_start_s / dt).round() as u64;
         let len = ((self.scenario.period_s() / dt).round() as u64).max(1);
         Some(StepRange {
             start,
-            end: start + len,
+            end: start.saturating_add(len),
         })
     }
 
-    /// The number of steps of the run.
+    /// The number of steps of the run (at least 1, at most [`MAX_STEPS`]).
     pub fn steps(&self) -> Result<u64, HostError> {
         let dt = self.dt_s();
-        match (&self.trace, self.scenario.duration_s) {
+        let (d, steps) = match (&self.trace, self.scenario.duration_s) {
             (Some(t), duration) => {
                 let d = duration.unwrap_or(t.span_s);
                 if d > t.span_s * (1.0 + 1e-12) + 0.5 * dt {
                     return Err(HostError::Usage(format!(
-                        "--duration {d} s is longer than the trace {} ({} s from its first row)",
+                        "--duration {} s is longer than the trace {} ({} s from its first row)",
+                        secs(d),
                         t.path.display(),
-                        t.span_s
+                        secs(t.span_s)
                     )));
                 }
-                let steps = (d / dt * (1.0 + 1e-12)).floor() as u64;
-                if steps == 0 {
+                let start = self.scenario.window_start_s;
+                if start >= d {
                     return Err(HostError::Usage(format!(
-                        "the run ({d} s) is shorter than one time step ({dt} s)"
+                        "--window-start {} s is not before the end of the run on the trace {} \
+                         ({} s): no cycle can start there; lower --window-start",
+                        secs(start),
+                        t.path.display(),
+                        secs(d)
                     )));
                 }
-                Ok(steps)
+                (d, (d / dt * (1.0 + 1e-12)).floor())
             }
-            (None, Some(d)) => Ok(((d / dt).round() as u64).max(1)),
-            (None, None) => Ok(self.nominal_window().map_or(1, |w| w.end)),
+            (None, Some(d)) => (d, (d / dt).round()),
+            (None, None) => {
+                // To the end of the window (in f64: a huge window start must not wrap).
+                let start = (self.scenario.window_start_s / dt).round();
+                let end = start + (self.scenario.period_s() / dt).round().max(1.0);
+                (end * dt, end)
+            }
+        };
+        if steps < 1.0 {
+            return Err(HostError::Usage(format!(
+                "the run ({} s) is shorter than one time step ({} s): lengthen --duration or \
+                 shorten --dt",
+                secs(d),
+                secs(dt)
+            )));
         }
+        if steps > MAX_STEPS as f64 {
+            return Err(HostError::Usage(format!(
+                "the run ({} s at dt = {} s) would take {steps:.3e} steps, more than the {:e} \
+                 allowed: shorten --duration (or the trace) or lengthen --dt",
+                secs(d),
+                secs(dt),
+                MAX_STEPS as f64
+            )));
+        }
+        Ok(steps as u64)
     }
 
     /// The energy window, checked to lie inside the run.
@@ -108,8 +150,10 @@ impl Case {
             let dt = self.dt_s();
             let (a, b) = w.times(dt);
             return Err(HostError::Usage(format!(
-                "the energy window [{a}, {b}] s ends after the run ({} s): lengthen --duration or lower --window-start",
-                steps as f64 * dt
+                "the energy window [{}, {}] s ends after the run ({} s): lengthen --duration or lower --window-start",
+                secs(a),
+                secs(b),
+                secs(steps as f64 * dt)
             )));
         }
         Ok(w)

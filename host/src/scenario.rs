@@ -111,12 +111,30 @@ fn or<T: Clone>(slot: &Option<Sourced<T>>, default: T) -> Sourced<T> {
         .unwrap_or_else(|| Sourced::new(default, Origin::Default))
 }
 
-fn require(v: &Sourced<f64>, ok: impl Fn(f64) -> bool, expected: &str) -> Result<f64, HostError> {
+fn require(
+    v: &Sourced<f64>,
+    key: &str,
+    ok: impl Fn(f64) -> bool,
+    expected: &str,
+) -> Result<f64, HostError> {
     if v.value.is_finite() && ok(v.value) {
         Ok(v.value)
     } else {
-        Err(v.origin.error(format!("{}: expected {expected}", v.value)))
+        Err(v
+            .origin
+            .error(format!("{key} = {}: expected {expected}", v.value)))
     }
+}
+
+/// The origin of the highest layer among `origins` (the first of equals; the default if none).
+fn highest(origins: &[Option<&Origin>]) -> Origin {
+    let mut best: Option<&Origin> = None;
+    for o in origins.iter().flatten() {
+        if best.is_none_or(|b| o.rank() > b.rank()) {
+            best = Some(o);
+        }
+    }
+    best.cloned().unwrap_or(Origin::Default)
 }
 
 /// Which of two exclusive settings wins.
@@ -201,30 +219,66 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
     // Drive.
     let lambda_o = or(&s.lambda_o, 3.0);
     let amplitude = or(&s.amplitude, 0.5);
-    let mean = require(&lambda_o, |x| x > 0.0, "a mean stretch > 0")?;
-    let amp = require(&amplitude, |x| x >= 0.0, "an amplitude >= 0")?;
+    if kind == DriveKind::Trace {
+        // The trace gives λ(t): a cosine's mean and amplitude on the command line would be
+        // silently ignored.
+        for v in [&s.lambda_o, &s.amplitude].into_iter().flatten() {
+            if let Origin::Flag(name) = v.origin {
+                return Err(HostError::Usage(format!(
+                    "{name}: does not apply to a trace (the trace gives the stretch; of the \
+                     drive flags only --battery, --ramp and --frequency, for the ramp's \
+                     default T/2, apply)"
+                )));
+            }
+        }
+    }
+    let mean = require(
+        &lambda_o,
+        "drive.lambda_o",
+        |x| x > 0.0,
+        "a mean stretch > 0",
+    )?;
+    let amp = require(
+        &amplitude,
+        "drive.amplitude",
+        |x| x >= 0.0,
+        "an amplitude >= 0",
+    )?;
     let (lo, hi) = (spec.options.stretch_min, spec.options.stretch_max);
     if kind == DriveKind::Cosine && (mean - amp < lo || mean + amp > hi) {
-        let culprit = if amplitude.origin.rank() >= lambda_o.origin.rank() {
-            &amplitude.origin
-        } else {
-            &lambda_o.origin
-        };
+        // Blame the value given last (highest layer): the drive's, or a limit's.
+        let culprit = highest(&[
+            Some(&amplitude.origin),
+            Some(&lambda_o.origin),
+            s.stretch_min.as_ref().map(|v| &v.origin),
+            s.stretch_max.as_ref().map(|v| &v.origin),
+        ]);
         return Err(culprit.error(format!(
             "the stretch λo ± Λ = {mean} ± {amp} leaves the accepted range [{lo}, {hi}] \
              (options.stretch_min/stretch_max)"
         )));
     }
-    let frequency = require(&or(&s.frequency_hz, 1.0), |x| x > 0.0, "a frequency > 0 Hz")?;
-    let battery = or(&s.battery_v, 1000.0);
+    let frequency = require(
+        &or(&s.frequency_hz, 1.0),
+        "drive.frequency_hz",
+        |x| x > 0.0,
+        "a frequency > 0 Hz",
+    )?;
+    let mut battery = or(&s.battery_v, 1000.0);
     let bmax = spec.options.battery_max_v;
+    if let Some(limit) = &s.battery_max_v {
+        if battery.value.abs() > bmax && limit.origin.rank() > battery.origin.rank() {
+            battery.origin = limit.origin.clone(); // the limit, given later, is the culprit
+        }
+    }
     let battery_v = require(
         &battery,
+        "drive.battery_v",
         |x| x.abs() <= bmax,
-        "|φo| <= options.battery_max_v",
+        &format!("|φo| <= options.battery_max_v = {bmax} V (--battery-max)"),
     )?;
     let ramp_s = match &s.ramp_s {
-        Some(r) => require(r, |x| x >= 0.0, "a ramp duration >= 0 s")?,
+        Some(r) => require(r, "drive.ramp_s", |x| x >= 0.0, "a ramp duration >= 0 s")?,
         None => 0.5 / frequency,
     };
     let drive = CosineExcitation {
@@ -243,10 +297,16 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
     )?;
     let (dt_s, steps_per_cycle) =
         match (dt_choice, kind) {
-            (Some(Either::First(dt)), _) => (require(dt, |x| x > 0.0, "a time step > 0 s")?, None),
+            (Some(Either::First(dt)), _) => (
+                require(dt, "run.dt_s", |x| x > 0.0, "a time step > 0 s")?,
+                None,
+            ),
             (Some(Either::Second(n)), DriveKind::Cosine) => {
                 if n.value < 2 {
-                    return Err(n.origin.error(format!("{}: expected at least 2", n.value)));
+                    return Err(n.origin.error(format!(
+                        "run.steps_per_cycle = {}: expected at least 2",
+                        n.value
+                    )));
                 }
                 (1.0 / (frequency * f64::from(n.value)), Some(n.value))
             }
@@ -260,12 +320,16 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
             (None, DriveKind::Trace) => (DEFAULT_TRACE_DT_S, None),
         };
     if dt_s > spec.options.dt_max_s {
-        let origin = s
-            .dt_s
-            .as_ref()
-            .map(|d| d.origin.clone())
-            .or_else(|| s.steps_per_cycle.as_ref().map(|n| n.origin.clone()))
-            .unwrap_or(Origin::Default);
+        let origin = highest(&[
+            s.dt_s.as_ref().map(|d| &d.origin),
+            s.steps_per_cycle.as_ref().map(|n| &n.origin),
+            // dt = 1/(f·N) for the cosine drive
+            s.frequency_hz
+                .as_ref()
+                .filter(|_| kind == DriveKind::Cosine)
+                .map(|f| &f.origin),
+            s.dt_max_s.as_ref().map(|m| &m.origin),
+        ]);
         return Err(origin.error(format!(
             "time step {dt_s} s exceeds options.dt_max_s = {} s (raise --dt-max or shorten the step)",
             spec.options.dt_max_s
@@ -278,18 +342,40 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
     };
     let window_start_s = require(
         &or(&s.window_start_s, default_start),
+        "run.window_start_s",
         |x| x >= 0.0,
         "a window start >= 0 s",
     )?;
     let duration_s = match &s.duration_s {
-        Some(d) => Some(require(d, |x| x > 0.0, "a duration > 0 s")?),
+        Some(d) => Some(require(
+            d,
+            "run.duration_s",
+            |x| x > 0.0,
+            "a duration > 0 s",
+        )?),
         None => None,
     };
+    // The reference solver accepts rtol in (0, 0.1).
     let rtol = require(
         &or(&s.rtol, DEFAULT_RTOL),
-        |x| x > 0.0 && x <= 0.1,
-        "a relative tolerance in (0, 0.1]",
+        "run.rtol",
+        |x| x > 0.0 && x < 0.1,
+        "a relative tolerance in (0, 0.1)",
     )?;
+    let engine = or(&s.engine, Engine::Core);
+    let precision = or(&s.precision, Precision::F64);
+    if engine.value == Engine::Reference && precision.value == Precision::F32 {
+        // Only the core has a precision: the reference solver is f64.
+        let origin = if engine.origin.rank() > precision.origin.rank() {
+            &engine.origin
+        } else {
+            &precision.origin
+        };
+        return Err(origin.error(
+            "the reference solver (run.engine = reference, --engine reference) computes in f64 \
+             only; run.precision = f32 (--precision f32) applies to the core: drop one of them",
+        ));
+    }
     Ok(Scenario {
         description: s.description.as_ref().map(|d| d.value.clone()),
         published: s.published.as_ref().map(|p| p.value.clone()),
@@ -300,8 +386,8 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
         steps_per_cycle,
         window_start_s,
         duration_s,
-        engine: or(&s.engine, Engine::Core).value,
-        precision: or(&s.precision, Precision::F64).value,
+        engine: engine.value,
+        precision: precision.value,
         rtol,
         engine_from_flag: matches!(s.engine.as_ref().map(|e| &e.origin), Some(Origin::Flag(_))),
     })
@@ -338,6 +424,20 @@ fn branches(s: &Settings, base: &[Branch<f64>]) -> Result<Vec<Branch<f64>>, Host
         return Err(origin.error(
             "give both β (--beta) and Γ̇ (--gamma-dot): the base model (HYP) has no branch to take the other from",
         ));
+    }
+    let longest = [&s.beta, &s.gamma_dot_per_pa_s]
+        .into_iter()
+        .flatten()
+        .max_by_key(|v| v.value.len());
+    if let Some(list) = longest {
+        if list.value.len() > crate::core_run::MAX_BRANCHES {
+            return Err(list.origin.error(format!(
+                "{} values: the core is compiled for 0 … {} Maxwell branches (one β and one Γ̇ \
+                 per branch)",
+                list.value.len(),
+                crate::core_run::MAX_BRANCHES
+            )));
+        }
     }
     let n = match (beta.len(), gamma.len()) {
         (a, b) if a == b => a,

@@ -1,6 +1,7 @@
 //! Scenario files: TOML, every key optional, unknown keys rejected. A syntax or type error, an
-//! unknown key and a value outside its range are all reported at `file:line:column` with what
-//! was expected. The format is documented in `docs/cli.md` ("Scenario files").
+//! unknown key, bytes that are not UTF-8 and a value outside its range are all reported at
+//! `file:line:column` with what was expected. A UTF-8 byte-order mark and CRLF line endings are
+//! accepted. The format is documented in `docs/cli.md` ("Scenario files").
 //!
 //! ```toml
 //! description = "Table CyclePerformance_Hyperelasticity, VC, f = 1 Hz"
@@ -165,7 +166,10 @@ impl Ctx<'_> {
 
 /// The 1-based line and column (in characters) of byte `offset` in `text`.
 pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let offset = offset.min(text.len());
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1; // inside a character: count it as the one it belongs to
+    }
     let before = &text[..offset];
     let line = before.matches('\n').count() + 1;
     let line_start = before.rfind('\n').map_or(0, |i| i + 1);
@@ -175,17 +179,37 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
 
 /// Reads and parses a scenario file.
 pub fn load(path: &Path) -> Result<Settings, HostError> {
-    let text = std::fs::read_to_string(path).map_err(|e| HostError::Input {
+    let bytes = std::fs::read(path).map_err(|e| HostError::Input {
         path: path.to_path_buf(),
         line: None,
         column: None,
         message: format!("cannot read the scenario file: {e}"),
     })?;
-    parse(&text, SourceKind::File(path))
+    parse_bytes(&bytes, path)
+}
+
+/// Parses the bytes of scenario file `path` (used in messages only): text that is not UTF-8 is
+/// reported at the line and column of its first invalid byte.
+pub fn parse_bytes(bytes: &[u8], path: &Path) -> Result<Settings, HostError> {
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        let valid = &bytes[..e.valid_up_to()];
+        // The valid prefix is UTF-8 by definition.
+        let before = std::str::from_utf8(valid).unwrap_or_default();
+        let (line, column) = line_column(before, before.len());
+        HostError::Input {
+            path: path.to_path_buf(),
+            line: Some(line),
+            column: Some(column),
+            message: "invalid UTF-8 (expected a TOML text file in UTF-8)".into(),
+        }
+    })?;
+    parse(text, SourceKind::File(path))
 }
 
 /// Parses scenario TOML into one layer of settings.
 pub fn parse(text: &str, kind: SourceKind<'_>) -> Result<Settings, HostError> {
+    // A byte-order mark is not part of the text (and would shift the columns of line 1).
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let doc: Document = toml::from_str(text).map_err(|e| syntax_error(text, kind, &e))?;
     let cx = Ctx { kind, text };
     let mut s = Settings {
@@ -247,10 +271,34 @@ pub fn parse(text: &str, kind: SourceKind<'_>) -> Result<Settings, HostError> {
     Ok(s)
 }
 
+/// serde's names of the expected types, in the words of the scenario format.
+fn plain_words(message: &str) -> String {
+    let mut m = message
+        .replace("expected f64", "expected a number")
+        .replace(
+            "expected u32",
+            "expected a whole number from 0 to 4294967295",
+        )
+        .replace(
+            "expected a sequence",
+            "expected a list of numbers, e.g. [1.0, 2.0]",
+        );
+    if let Some(i) = m.find("expected struct ") {
+        let name = m[i + "expected struct ".len()..]
+            .split(|c: char| !c.is_alphanumeric())
+            .next()
+            .unwrap_or("")
+            .to_lowercase();
+        let end = i + "expected struct ".len() + name.len();
+        m.replace_range(i..end, &format!("expected a table [{name}]"));
+    }
+    m
+}
+
 fn syntax_error(text: &str, kind: SourceKind<'_>, e: &toml::de::Error) -> HostError {
     let message = format!(
         "{} (scenario format: docs/cli.md, \"Scenario files\")",
-        e.message().trim_end()
+        plain_words(e.message().trim_end())
     );
     match kind {
         SourceKind::File(path) => {

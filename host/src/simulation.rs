@@ -64,6 +64,10 @@ impl Grid {
     }
 }
 
+/// The most samples a run may keep in memory over all its grids: 2·10^7 (about 3 GB; the
+/// time series of the default run has 201 001).
+pub const MAX_SAMPLES: u64 = 20_000_000;
+
 /// A run to do.
 pub struct Request<'a> {
     /// The model.
@@ -112,6 +116,25 @@ impl Request<'_> {
         }
         if self.grids.iter().any(|g| g.every == 0) {
             return Err(HostError::Runtime("internal: sample grid stride 0".into()));
+        }
+        let kept: u64 = self
+            .grids
+            .iter()
+            .map(|g| {
+                let end = g.end.min(self.steps);
+                if end < g.start {
+                    0
+                } else {
+                    (end - g.start) / g.every + 1
+                }
+            })
+            .fold(0, u64::saturating_add);
+        if kept > MAX_SAMPLES {
+            return Err(HostError::Usage(format!(
+                "the run would keep {kept} samples in memory, more than the {MAX_SAMPLES} \
+                 allowed: keep fewer with --every N or --from S, or shorten --duration or \
+                 lengthen --dt"
+            )));
         }
         Ok(())
     }
