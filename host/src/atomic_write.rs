@@ -16,11 +16,22 @@ pub fn staging(target: &Path, suffix: &str) -> Result<NamedTempFile, HostError> 
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    if !dir.is_dir() {
+    if target.is_dir() || target.as_os_str().to_string_lossy().ends_with('/') {
         return Err(HostError::Runtime(format!(
-            "cannot write {}: directory {} does not exist",
+            "cannot write {}: that names a directory (expected a file name, e.g. {})",
             target.display(),
-            dir.display()
+            target.join("out.csv").display()
+        )));
+    }
+    if !dir.is_dir() {
+        let why = if dir.exists() {
+            format!("{} is not a directory", dir.display())
+        } else {
+            format!("directory {} does not exist", dir.display())
+        };
+        return Err(HostError::Runtime(format!(
+            "cannot write {}: {why}",
+            target.display()
         )));
     }
     let name = target
@@ -37,9 +48,22 @@ pub fn staging(target: &Path, suffix: &str) -> Result<NamedTempFile, HostError> 
         use std::os::unix::fs::PermissionsExt;
         builder.permissions(std::fs::Permissions::from_mode(0o666));
     }
-    builder
-        .tempfile_in(&dir)
-        .map_err(|e| HostError::Runtime(format!("cannot write {}: {e}", target.display())))
+    builder.tempfile_in(&dir).map_err(|e| {
+        // tempfile appends "at path <the temporary name>", which only confuses.
+        let text = e.to_string();
+        let reason = text.split(" at path ").next().unwrap_or(&text);
+        HostError::Runtime(format!(
+            "cannot write {}: cannot create a file in {}: {reason}",
+            target.display(),
+            dir.display()
+        ))
+    })
+}
+
+/// Checks, before a long run, that `target` can be written: its directory exists and takes
+/// a new file (a temporary one is created and removed again).
+pub fn check_writable(target: &Path) -> Result<(), HostError> {
+    staging(target, ".part").map(drop)
 }
 
 /// Renames a complete staging file onto `target`.
@@ -108,6 +132,19 @@ mod tests {
         write_file(&target, |w| w.write_all(b"a,b\n")).unwrap();
         assert_eq!(std::fs::read_to_string(&target).unwrap(), "a,b\n");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn directories_are_not_targets() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = check_writable(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("names a directory"), "{e}");
+        let file = dir.path().join("f");
+        std::fs::write(&file, "x").unwrap();
+        let e = check_writable(&file.join("x.csv")).unwrap_err().to_string();
+        assert!(e.contains("is not a directory"), "{e}");
+        check_writable(&dir.path().join("x.csv")).unwrap();
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1, "only f");
     }
 
     #[test]

@@ -59,6 +59,35 @@ pub fn target_paths(arg: &Path, name: &str) -> Result<(PathBuf, PathBuf), HostEr
     Ok((base.with_extension("svg"), base.with_extension("png")))
 }
 
+/// Checks, before a long run, that the figures can be written under `arg` (as
+/// [`target_paths`] places them); creates nothing that stays.
+pub fn check_target(arg: &Path) -> Result<(), HostError> {
+    if arg.is_dir() || arg.to_string_lossy().ends_with('/') {
+        // The directory is created when drawing: its nearest existing ancestor must take it.
+        let mut dir = arg;
+        while !dir.exists() {
+            match dir.parent() {
+                Some(p) if !p.as_os_str().is_empty() => dir = p,
+                _ => {
+                    dir = Path::new(".");
+                    break;
+                }
+            }
+        }
+        if !dir.is_dir() {
+            return Err(HostError::Runtime(format!(
+                "cannot create plot directory {}: {} is not a directory",
+                arg.display(),
+                dir.display()
+            )));
+        }
+        atomic_write::check_writable(&dir.join("timeseries.svg"))
+    } else {
+        let (svg, _) = target_paths(arg, "timeseries")?;
+        atomic_write::check_writable(&svg)
+    }
+}
+
 type DrawResult = Result<(), String>;
 
 const COLORS: [RGBColor; 4] = [

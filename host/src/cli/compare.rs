@@ -53,7 +53,7 @@ pub struct CompareArgs {
     pub plot: Option<PathBuf>,
     /// Exit with status 1 if the largest relative error exceeds this [–] (the report is
     /// printed first).
-    #[arg(long, value_name = "X", value_parser = si_number, help_heading = "Output")]
+    #[arg(long, value_name = "X", value_parser = si_number, allow_hyphen_values = true, help_heading = "Output")]
     pub max_rel_err: Option<f64>,
 }
 
@@ -71,6 +71,14 @@ pub fn execute(a: &CompareArgs) -> Result<(), HostError> {
         ));
     }
     let steps = case.steps()?;
+    if let Some(x) = a.max_rel_err {
+        if x < 0.0 {
+            return Err(HostError::Usage(format!(
+                "--max-rel-err {x}: expected a relative error >= 0"
+            )));
+        }
+    }
+    super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
     let dt = case.dt_s();
     let progress = Progress::stderr();
     let windows: Vec<StepRange> = if case.trace.is_some() {

@@ -79,6 +79,7 @@ pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
     let case = Case::cosine(&a.scenario.settings()?)?;
     let window = case.window()?;
     let steps = case.steps()?;
+    super::run::check_outputs(a.out.as_deref(), None)?;
     let sc = &case.scenario;
     let request = Request {
         spec: &sc.spec,

@@ -46,10 +46,10 @@ pub struct ReplayArgs {
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub out: Option<PathBuf>,
     /// Keep every N-th step of the time series only.
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..), help_heading = "Output")]
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..), allow_negative_numbers = true, help_heading = "Output")]
     pub every: u64,
     /// Write time-series samples from this time on [s] (default 0).
-    #[arg(long, value_name = "S", value_parser = si_number, help_heading = "Output")]
+    #[arg(long, value_name = "S", value_parser = si_number, allow_hyphen_values = true, help_heading = "Output")]
     pub from: Option<f64>,
     /// Format of the cycle table on stdout.
     #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
@@ -83,6 +83,7 @@ pub fn detect_cycles(
 pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
     let case = Case::trace(&a.scenario.settings()?, &a.trace)?;
     let steps = case.steps()?;
+    super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
     let dt = case.dt_s();
     let sc = &case.scenario;
     let volume = sc.spec.volume_m3();

@@ -43,10 +43,10 @@ pub struct RunArgs {
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub out: Option<PathBuf>,
     /// Keep every N-th step only (decimation; 1 = every step).
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..), help_heading = "Output")]
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..), allow_negative_numbers = true, help_heading = "Output")]
     pub every: u64,
     /// Write samples from this time on [s] (default 0).
-    #[arg(long, value_name = "S", value_parser = si_number, help_heading = "Output")]
+    #[arg(long, value_name = "S", value_parser = si_number, allow_hyphen_values = true, help_heading = "Output")]
     pub from: Option<f64>,
     /// Time-series format.
     #[arg(long, value_enum, default_value = "csv", help_heading = "Output")]
@@ -77,6 +77,19 @@ pub fn series_grid(from: Option<f64>, every: u64, dt: f64, steps: u64) -> Result
         end: steps,
         every,
     })
+}
+
+/// Checks that the output file (`--out`) and the figures (`--plot`) can be written, before
+/// the run, so that a long run does not end in "cannot write" and one output is not written
+/// while the other fails.
+pub fn check_outputs(out: Option<&Path>, plot: Option<&Path>) -> Result<(), HostError> {
+    if let Some(p) = out {
+        atomic_write::check_writable(p)?;
+    }
+    if let Some(p) = plot {
+        plot::check_target(p)?;
+    }
+    Ok(())
 }
 
 /// The cycle drawn as loops: the energy window if the run contains it, else the last period.
@@ -135,6 +148,7 @@ pub fn write_series(
 pub fn execute(a: &RunArgs) -> Result<(), HostError> {
     let case = Case::cosine(&a.scenario.settings()?)?;
     let steps = case.steps()?;
+    check_outputs(a.out.as_deref(), a.plot.as_deref())?;
     let dt = case.dt_s();
     let mut grids = vec![series_grid(a.from, a.every, dt, steps)?];
     let loops = loop_range(&case, steps);
