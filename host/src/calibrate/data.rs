@@ -16,6 +16,7 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use super::tensile::time_at;
+use crate::trace::Lines;
 
 /// One constant-strain-rate test.
 #[derive(Clone, Debug, PartialEq)]
@@ -70,8 +71,8 @@ struct Table {
     rows: Vec<(usize, csv::StringRecord)>,
 }
 
-fn csv_error(path: &Path, e: &csv::Error) -> HostError {
-    let line = e.position().map(|p| p.line() as usize);
+fn csv_error(path: &Path, e: &csv::Error, lines: &mut Lines<'_>) -> HostError {
+    let line = e.position().map(|p| lines.of(Some(p)));
     let message = match e.kind() {
         csv::ErrorKind::UnequalLengths {
             expected_len, len, ..
@@ -83,18 +84,23 @@ fn csv_error(path: &Path, e: &csv::Error) -> HostError {
     HostError::input(path, line, message)
 }
 
-fn read_table(path: &Path, reader: impl Read) -> Result<Table, HostError> {
+fn read_table(path: &Path, mut reader: impl Read) -> Result<Table, HostError> {
+    let mut bytes = Vec::new();
+    reader
+        .read_to_end(&mut bytes)
+        .map_err(|e| HostError::input(path, None, format!("cannot read: {e}")))?;
+    let mut lines = Lines::new(&bytes, true);
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .flexible(false)
-        .from_reader(reader);
+        .from_reader(bytes.as_slice());
     let mut header: Option<(usize, Vec<String>)> = None;
     let mut rows = Vec::new();
     for rec in rdr.records() {
-        let rec = rec.map_err(|e| csv_error(path, &e))?;
-        let line = rec.position().map(|p| p.line() as usize).unwrap_or(1);
+        let rec = rec.map_err(|e| csv_error(path, &e, &mut lines))?;
+        let line = lines.of(rec.position());
         if header.is_none() {
             header = Some((line, rec.iter().map(|s| s.to_string()).collect()));
         } else {
@@ -130,6 +136,21 @@ fn column(path: &Path, t: &Table, name: &str, expected: &str) -> Result<usize, H
 
 fn find(t: &Table, name: &str) -> Option<usize> {
     t.header.iter().position(|h| h == name)
+}
+
+/// A column this reader uses may appear only once (which one would be meant?).
+fn unique(path: &Path, t: &Table, names: &[&str]) -> Result<(), HostError> {
+    for name in names {
+        let n = t.header.iter().filter(|h| h == name).count();
+        if n > 1 {
+            return Err(HostError::input(
+                path,
+                Some(t.header_line),
+                format!("column `{name}` appears {n} times (expected each column once)"),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A finite number from field `idx` of a row.
@@ -170,6 +191,16 @@ pub fn read_tensile(path: &Path) -> Result<TensileData, HostError> {
 /// Parses tensile tests from `reader`; `path` names the source in errors.
 pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, HostError> {
     let t = read_table(path, reader)?;
+    unique(
+        path,
+        &t,
+        &[
+            "strain_rate_per_s",
+            "time_s",
+            "stretch",
+            "nominal_stress_pa",
+        ],
+    )?;
     let i_rate = column(path, &t, "strain_rate_per_s", TENSILE_COLUMNS)?;
     let i_stress = column(path, &t, "nominal_stress_pa", TENSILE_COLUMNS)?;
     let (i_x, by_time) = match (find(&t, "time_s"), find(&t, "stretch")) {
@@ -222,7 +253,18 @@ pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, Host
                     ),
                 ));
             }
-            time_at(rate, x)
+            let t = time_at(rate, x);
+            if !t.is_finite() {
+                return Err(HostError::input(
+                    path,
+                    Some(line),
+                    format!(
+                        "column `stretch`: {x} at strain rate {rate:e} 1/s is reached at \
+                         t = ln(λ)/δ̇ = {t} s (expected a finite time: check the strain rate's unit)"
+                    ),
+                ));
+            }
+            t
         };
         let curve = match curves.iter_mut().find(|c| c.strain_rate_per_s == rate) {
             Some(c) => c,
@@ -282,6 +324,7 @@ pub fn read_permittivity(path: &Path) -> Result<PermittivityData, HostError> {
 pub fn parse_permittivity(path: &Path, reader: impl Read) -> Result<PermittivityData, HostError> {
     const COLS: &str = "stretch, eps_r";
     let t = read_table(path, reader)?;
+    unique(path, &t, &["stretch", "eps_r"])?;
     let i_l = column(path, &t, "stretch", COLS)?;
     let i_e = column(path, &t, "eps_r", COLS)?;
     let mut d = PermittivityData {
@@ -395,6 +438,17 @@ mod tests {
             assert_eq!(line, Some(want), "{text:?}: {msg}");
             assert!(msg.contains(needle), "{text:?}: {msg}");
         }
+    }
+
+    #[test]
+    fn lines_are_physical_after_comments_blank_lines_and_crlf() {
+        let text = "# a\r\n\r\nstrain_rate_per_s,time_s,nominal_stress_pa\r\n0.01,1,1\r\n# b\r\n\r\n0.01,2,x\r\n";
+        let (line, msg) = line_of(tensile(text).unwrap_err());
+        assert_eq!(line, Some(7), "{msg}");
+        let d = tensile("# a\n\nstrain_rate_per_s,time_s,nominal_stress_pa\n\n0.01,1,1\n").unwrap();
+        assert_eq!(d.curves[0].lines, vec![5]);
+        let (line, _) = line_of(tensile("# a\n\nstrain_rate_per_s,time_s\n").unwrap_err());
+        assert_eq!(line, Some(3), "the header's line");
     }
 
     #[test]

@@ -43,7 +43,12 @@ pub enum CalibrateCommand {
         #[arg(long, value_name = "FILE.csv")]
         data: PathBuf,
         /// Number of Maxwell branches (0 = hyperelastic, μ only).
-        #[arg(long, value_name = "N", default_value_t = 1)]
+        #[arg(
+            long,
+            value_name = "N",
+            default_value_t = 1,
+            allow_negative_numbers = true
+        )]
         branches: usize,
         /// Write the fitted material as a scenario TOML fragment ([material]).
         #[arg(long, value_name = "material.toml")]
@@ -63,7 +68,7 @@ pub enum CalibrateCommand {
         data: PathBuf,
         /// A, held fixed: (A, α0, α1) are determined only up to a common factor. Default: the
         /// paper's 4.67636, so that α0..α3 compare with its Table ElPar.
-        #[arg(long, value_name = "A", default_value_t = permittivity::PAPER_A)]
+        #[arg(long, value_name = "A", default_value_t = permittivity::PAPER_A, allow_hyphen_values = true)]
         a: f64,
         /// Write the fitted law as a scenario TOML fragment ([permittivity]).
         #[arg(long, value_name = "permittivity.toml")]
@@ -82,6 +87,14 @@ pub enum CalibrateCommand {
         #[arg(long, value_name = "DIR", default_value = "data/synthetic")]
         out_dir: PathBuf,
     },
+}
+
+/// A fit that fails on the data names the data file.
+fn of_data(e: HostError, data: &std::path::Path) -> HostError {
+    match e {
+        HostError::Runtime(m) => HostError::input(data, None, m),
+        other => other,
+    }
 }
 
 /// Runs a `deg calibrate` subcommand: reads and checks the data, fits, then writes every
@@ -109,7 +122,7 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
                 )));
             }
             let d = data::read_tensile(data)?;
-            let fit = mechanical::fit(&d, *branches)?;
+            let fit = mechanical::fit(&d, *branches).map_err(|e| of_data(e, data))?;
             let mut staged = Staged::default();
             if let Some(p) = out {
                 staged.bytes(p, report::mechanical_toml(&fit, &d).as_bytes())?;
@@ -136,7 +149,7 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
                 )));
             }
             let d = data::read_permittivity(data)?;
-            let fit = permittivity::fit(&d, *a)?;
+            let fit = permittivity::fit(&d, *a).map_err(|e| of_data(e, data))?;
             let mut staged = Staged::default();
             if let Some(p) = out {
                 staged.bytes(p, report::permittivity_toml(&fit, &d).as_bytes())?;

@@ -277,7 +277,16 @@ impl Staged {
             .prefix(".deg-calibrate-")
             .suffix(suffix)
             .tempfile_in(&dir)
-            .map_err(|e| HostError::Runtime(format!("cannot create {}: {e}", target.display())))?;
+            .map_err(|e| {
+                // tempfile appends "at path <the temporary name>", which only confuses.
+                let text = e.to_string();
+                let reason = text.split(" at path ").next().unwrap_or(&text);
+                HostError::Runtime(format!(
+                    "cannot create {} (in directory {}): {reason}",
+                    target.display(),
+                    dir.display()
+                ))
+            })?;
         self.files.push((tmp, target.to_path_buf()));
         Ok(self.files.last().expect("just pushed").0.path())
     }
