@@ -26,10 +26,11 @@
 //!   interpolation of g's zero inside the final bracket.
 
 use crate::error::HostError;
+use crate::model::ModelSpec;
 use crate::progress::Progress;
 use crate::record::Sample;
 use crate::scenario::Scenario;
-use crate::signal::CosineExcitation;
+use crate::signal::{CosineExcitation, Excitation};
 use crate::simulation::{self, Grid, Request};
 use deg_core::Loading;
 use serde::Serialize;
@@ -252,7 +253,7 @@ pub fn probe(scenario: &Scenario, amplitude: f64, cfg: &Config) -> Result<Probe,
     )?;
     let mut samples = outcome.samples;
     if cfg.law == EvolutionLaw::Printed && scenario.spec.loading == Loading::Equibiaxial {
-        reintegrate_printed(scenario, &drive, dt, &mut samples);
+        reintegrate_printed(&scenario.spec, &drive, dt, &mut samples);
     }
     let measure = |samples: &[Sample]| -> (f64, f64) {
         let values: Vec<(f64, f64)> = samples
@@ -299,17 +300,17 @@ pub fn probe(scenario: &Scenario, amplitude: f64, cfg: &Config) -> Result<Probe,
     })
 }
 
-/// Replaces λv in the samples (each grid ascending in time) by its integral under the printed
-/// law, from λv(0) = λ(0) with RK4 at step `dt`, and shifts S1 = S2 by the change of the branch
-/// stress (equibiaxial). The electrical term is untouched: the circuit does not depend on λv.
-fn reintegrate_printed(
-    scenario: &Scenario,
-    drive: &CosineExcitation,
+/// Replaces λv in the samples (any order, any number of grids) by its integral under the
+/// printed law eq. (DiffEqLambdaVisco), from λv(0) = λ(0) with RK4 at step `dt` (landing on
+/// every sample time), and shifts S1 = S2 by the change of the branch stress (equibiaxial
+/// only: call it for equibiaxial specs). The electrical term is untouched: the circuit does not
+/// depend on λv (C and ε depend on λ alone).
+pub fn reintegrate_printed(
+    spec: &ModelSpec,
+    drive: &dyn Excitation,
     dt: f64,
     grids: &mut [Vec<Sample>],
 ) {
-    use crate::signal::Excitation;
-    let spec = &scenario.spec;
     let mu = spec.shear_modulus_pa;
     let loading = spec.loading;
     let rates: Vec<f64> = spec

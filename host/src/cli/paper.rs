@@ -39,6 +39,8 @@ pub enum PaperFormat {
     Json,
     /// CSV, one row per compared number.
     Csv,
+    /// Markdown tables (as in docs/paper-reproduction.md).
+    Markdown,
 }
 
 /// Arguments of `deg paper`.
@@ -129,6 +131,7 @@ pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
         PaperFormat::Table => table,
         PaperFormat::Json => json_text(&r.rows)?,
         PaperFormat::Csv => rows::csv(&r.rows),
+        PaperFormat::Markdown => rows::markdown(&r.rows),
     };
     emit(None, &text)
 }

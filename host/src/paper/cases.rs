@@ -30,6 +30,8 @@ pub struct PaperCase {
     pub window_start_s: f64,
     /// Consistent electrostrictive stress instead of the paper's substituted one (VE only).
     pub consistent_stress: bool,
+    /// λv from the printed evolution law (super::printed), for the investigation.
+    pub printed_law: bool,
     /// Which solver.
     pub engine: Engine,
     /// Steps per period (the core's dt; the reference's sample grid).
@@ -64,6 +66,7 @@ impl PaperCase {
             diode: DiodeChoice::NoReverse,
             window_start_s: 200.0,
             consistent_stress: false,
+            printed_law: false,
             engine: Engine::Reference,
             steps_per_cycle: 1000,
             rtol: TABLE_RTOL,
@@ -136,6 +139,9 @@ impl PaperCase {
         if self.consistent_stress {
             s.push_str(", consistent stress");
         }
+        if self.printed_law {
+            s.push_str(", printed evolution law");
+        }
         if self.ri_ohm != PAPER_RI_OHM {
             s.push_str(&format!(
                 ", sensitivity: Ri = {} GΩ (the paper's is 100)",
@@ -174,6 +180,9 @@ impl PaperCase {
         match self.engine {
             Engine::Reference => c.push_str(&format!(" --engine reference --rtol {:e}", self.rtol)),
             Engine::Core => c.push_str(&format!(" --steps-per-cycle {}", self.steps_per_cycle)),
+        }
+        if self.printed_law {
+            c.push_str("  (then λv re-integrated with the printed law: deg_host::paper::printed)");
         }
         c
     }

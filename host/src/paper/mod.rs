@@ -26,6 +26,7 @@ pub mod cases;
 pub mod figure;
 pub mod figures;
 pub mod plan;
+pub mod printed;
 pub mod published;
 pub mod rows;
 
@@ -254,9 +255,7 @@ impl Registry {
     pub fn compute(&self, progress: &Progress) {
         let mut plan = Plan::new();
         for (case, slot) in &self.runs {
-            plan.add(run_cost(case), move || {
-                slot.set(sweep::evaluate(&case.settings()))
-            });
+            plan.add(run_cost(case), move || slot.set(evaluate(case)));
         }
         for (spec, slot) in &self.roots {
             plan.add(14.0 * run_cost(&spec.case), move || {
@@ -296,6 +295,16 @@ fn run_cost(case: &PaperCase) -> f64 {
             cycles * REFERENCE_MS_PER_CYCLE * if case.rtol < 1e-9 { 2.0 } else { 1.0 }
         }
         Engine::Core => cycles * case.steps_per_cycle as f64 * CORE_MS_PER_STEP,
+    }
+}
+
+/// One case's window metrics: `deg cycle` on its settings, or with the printed evolution law
+/// applied on top ([`printed`]).
+pub fn evaluate(case: &PaperCase) -> Result<PointResult, HostError> {
+    if case.printed_law {
+        printed::evaluate(case)
+    } else {
+        sweep::evaluate(&case.settings())
     }
 }
 

@@ -61,6 +61,7 @@ struct CycleIds {
     shockley: usize,
     stabilised: Option<usize>,
     consistent: Option<usize>,
+    printed: Option<usize>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -76,6 +77,8 @@ struct DiffIds {
     amplitude: f64,
     no_reverse: [usize; 3],
     shockley: [usize; 3],
+    /// No-reverse with λv from the printed law (HYP: the plain run); empty uniaxially.
+    printed: Option<[usize; 3]>,
     over_f: [Vec<usize>; 3],
 }
 
@@ -86,6 +89,8 @@ struct RootIds {
     shockley: [usize; 3],
     stabilised_vc: usize,
     ri_doubled_vc: usize,
+    /// VC at 0.1 Hz (reference) and 10 Hz (core).
+    other_f_vc: [usize; 2],
 }
 
 /// A case of the efficiency passages: λo = 3, Rext = 1 GΩ, f = 1 Hz, reference at 1e-8.
@@ -125,6 +130,12 @@ pub fn register(reg: &mut Registry, opts: &Options) -> RowIds {
             consistent: (r.model == PaperModel::Ve).then(|| {
                 reg.run(PaperCase {
                     consistent_stress: true,
+                    ..base.clone()
+                })
+            }),
+            printed: viscous.then(|| {
+                reg.run(PaperCase {
+                    printed_law: true,
                     ..base.clone()
                 })
             }),
@@ -170,7 +181,7 @@ pub fn register(reg: &mut Registry, opts: &Options) -> RowIds {
             // 1.5 s a run; the core's Λmax is checked against the reference at 1 Hz just above.
             LambdaSpec {
                 frequency_hz: 10.0,
-                ..core
+                ..core.clone()
             },
             LambdaSpec {
                 diode: DiodeChoice::Shockley,
@@ -187,6 +198,11 @@ pub fn register(reg: &mut Registry, opts: &Options) -> RowIds {
             LambdaSpec {
                 law: EvolutionLaw::Printed,
                 ..primary.clone()
+            },
+            LambdaSpec {
+                law: EvolutionLaw::Printed,
+                frequency_hz: 10.0,
+                ..core.clone()
             },
         ];
         ids.lambda.push(LambdaIds {
@@ -230,6 +246,14 @@ pub fn register(reg: &mut Registry, opts: &Options) -> RowIds {
                     .map(|m| reg.run(one_gohm(m, amplitude, uniaxial, DiodeChoice::NoReverse))),
                 shockley: MODELS
                     .map(|m| reg.run(one_gohm(m, amplitude, uniaxial, DiodeChoice::Shockley))),
+                printed: (!uniaxial).then(|| {
+                    MODELS.map(|m| {
+                        reg.run(PaperCase {
+                            printed_law: m != PaperModel::Hyp,
+                            ..one_gohm(m, amplitude, uniaxial, DiodeChoice::NoReverse)
+                        })
+                    })
+                }),
                 over_f: MODELS.map(|m| over_f(reg, m, amplitude, uniaxial, 3.0)),
             };
             if uniaxial {
@@ -260,6 +284,14 @@ pub fn register(reg: &mut Registry, opts: &Options) -> RowIds {
                 DiodeChoice::NoReverse,
                 STABILISED_WINDOW_S,
             )),
+            other_f_vc: [0.1, 10.0].map(|f| {
+                let mut s = spec(PaperModel::Vc, DiodeChoice::NoReverse, 200.0);
+                s.case.frequency_hz = f;
+                if f > 1.0 {
+                    s.case = s.case.on_core(opts.steps_per_cycle);
+                }
+                reg.root(s)
+            }),
             ri_doubled_vc: reg.root({
                 let mut s = spec(PaperModel::Vc, DiodeChoice::NoReverse, 200.0);
                 s.case.ri_ohm = 2.0 * super::cases::PAPER_RI_OHM;
@@ -446,6 +478,9 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
         let mut alts = vec![id.shockley];
         alts.extend(id.stabilised);
         alts.extend(id.consistent);
+        // The printed law changes only the mechanics: W_mech and η, not ΔE.
+        let mut mech_alts = alts.clone();
+        mech_alts.extend(id.printed);
         b.metric(
             t,
             &label,
@@ -465,7 +500,7 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
             Some(r.w_mech),
             &|m| m.metrics.w_mech,
             id.primary,
-            &alts,
+            &mech_alts,
             "",
         );
         b.metric(
@@ -476,7 +511,7 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
             Some(r.eta_percent),
             &eta_pct,
             id.primary,
-            &alts,
+            &mech_alts,
             "",
         );
     }
@@ -747,6 +782,26 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
                     note,
                     format!("{}  (for each model)", case.command()),
                 );
+                if let Some(printed) = &d.printed {
+                    let v = diff(printed);
+                    let note = v.as_ref().map_or(String::new(), |x| {
+                        format!("{:+.3} pp against the paper's reading", x - p)
+                    });
+                    let case = &reg.runs[printed[1]].0;
+                    b.push(
+                        t,
+                        &label,
+                        quantity,
+                        "pp",
+                        Some(published),
+                        v,
+                        case.engine_label(),
+                        "no-reverse diode, window [200, 201] s, f = 1 Hz, printed evolution law (VC, VE)".into(),
+                        false,
+                        note,
+                        format!("{}  (for each model)", case.command()),
+                    );
+                }
             }
         }
     }
@@ -767,6 +822,8 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
             let mut entries = vec![(r.no_reverse[k], true), (r.shockley[k], false)];
             if m == PaperModel::Vc {
                 entries.push((r.stabilised_vc, false));
+                entries.push((r.other_f_vc[0], false));
+                entries.push((r.other_f_vc[1], false));
                 entries.push((r.ri_doubled_vc, false));
             }
             let mut primary = f64::NAN;
@@ -812,21 +869,54 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
     let t = "change of η over f (text, Fig. CompEtaLo)";
     let reading =
         format!("no-reverse diode, window [200, 200 + T] s, {n_f} frequencies in [0.1, 10] Hz");
+    // The same change read off the decades f = 0.1, 1, 10 Hz only (a coarse grid).
+    let decades = |c: &[usize]| -> Result<f64, String> {
+        let picks: Vec<usize> = c
+            .iter()
+            .copied()
+            .filter(|&i| {
+                let f = reg.runs[i].0.frequency_hz;
+                [0.1, 1.0, 10.0].iter().any(|d| (f / d - 1.0).abs() < 1e-9)
+            })
+            .collect();
+        range_over_f(reg, &picks).map(|(lo, hi)| hi - lo)
+    };
     for (&(lambda_o, amplitude, published), k) in paper::ETA_CHANGE_OVER_F.iter().zip(0..) {
-        let (label, v) = if lambda_o < 2.0 {
+        let (label, v, note) = if lambda_o < 2.0 {
+            let c = &ids.eta_f_lo18[k];
             (
                 format!("VC, λo = 1.8, Λ = {amplitude}, Rext = 1 GΩ"),
-                range_over_f(reg, &ids.eta_f_lo18[k]).map(|(lo, hi)| hi - lo),
+                range_over_f(reg, c).map(|(lo, hi)| hi - lo),
+                decades(c).map_or(String::new(), |d| {
+                    format!("from f = 0.1, 1, 10 Hz only: {d:.2} pp")
+                }),
             )
         } else {
-            let v: Result<f64, String> = ids
+            let per: Vec<Result<f64, String>> = ids
                 .eta_f_lo3
                 .iter()
                 .map(|c| range_over_f(reg, c).map(|(lo, hi)| hi - lo))
+                .collect();
+            let v = per
+                .iter()
+                .cloned()
                 .try_fold(f64::NEG_INFINITY, |m, x| x.map(|x| m.max(x)));
+            let parts: Vec<String> = AMPLITUDES
+                .iter()
+                .zip(&per)
+                .zip(&ids.eta_f_lo3)
+                .map(|((a, x), c)| {
+                    format!(
+                        "Λ = {a}: {} ({} from the decades)",
+                        x.as_ref().map_or("failed".into(), |x| format!("{x:.2}")),
+                        decades(c).map_or("failed".into(), |x| format!("{x:.2}"))
+                    )
+                })
+                .collect();
             (
                 "VC, λo = 3, largest over Λ = 0.5, 0.25, 0.1, Rext = 1 GΩ".to_string(),
                 v,
+                format!("{} pp", parts.join("; ")),
             )
         };
         b.push(
@@ -839,7 +929,7 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
             core.clone(),
             reading.clone(),
             true,
-            String::new(),
+            note,
             "deg sweep --x frequency=0.1:10:25:log --model vc --rext 1G --diode no-reverse --steps-per-cycle 200".into(),
         );
     }
@@ -924,6 +1014,52 @@ pub fn text_table(rows: &[Row]) -> String {
             let _ = write!(s, "  [{}]", r.note);
         }
         s.push('\n');
+    }
+    s
+}
+
+/// The rows as Markdown tables, one per paper table (for docs/paper-reproduction.md).
+pub fn markdown(rows: &[Row]) -> String {
+    use std::fmt::Write as _;
+    let esc = |s: &str| s.replace('|', "\\|");
+    let mut s = String::new();
+    let mut current = "";
+    for r in rows {
+        if r.table != current {
+            current = &r.table;
+            let _ = writeln!(s, "\n#### {}\n", esc(current));
+            let _ = writeln!(
+                s,
+                "| case | quantity | paper | deg | rel diff | engine | reading | note |"
+            );
+            let _ = writeln!(s, "|---|---|---:|---:|---:|---|---|---|");
+        }
+        let case = if r.primary {
+            esc(&r.case)
+        } else {
+            "↳ alternative".into()
+        };
+        let paper = r.paper.map_or("–".into(), |p| {
+            super::figure::trim_number(&format!("{p:.6}"))
+        });
+        let deg = if r.deg.is_finite() {
+            format_value(r.deg)
+        } else {
+            "failed".into()
+        };
+        let rel = r
+            .rel_diff
+            .filter(|x| x.is_finite())
+            .map_or("–".into(), |x| format!("{:+.2} %", 100.0 * x));
+        let _ = writeln!(
+            s,
+            "| {case} | {} [{}] | {paper} | {deg} | {rel} | {} | {} | {} |",
+            esc(&r.quantity),
+            esc(&r.unit),
+            esc(&r.engine),
+            esc(&r.reading),
+            esc(&r.note)
+        );
     }
     s
 }

@@ -1,0 +1,109 @@
+//! The printed evolution law eq. (DiffEqLambdaVisco) applied on top of a run, for the
+//! investigation of the deviations (MODEL.md §5 calls it a misprint; deg integrates the law
+//! derived from eq. (EvolutionLawII)).
+//!
+//! The circuit does not depend on λv (C and ε depend on λ alone), so E_in, E_out, ΔE and the
+//! electrical part of the stress are those of the run; only the branch stress changes. λv is
+//! re-integrated from λv(0) = λmin with the printed law ([`reintegrate_printed`]), and over the
+//! window (MODEL.md §6, equibiaxial, m = 2)
+//! - W_mech(printed) = W_mech + m V0 ∫ Σ [S_br(λ, λv,printed) − S_br(λ, λv)] λ̇ dt,
+//! - D_v(printed) = V0 ∫ Σ F(λ, λv,printed) λ̇v,printed dt, F = −∂W/∂λv,
+//! - η = ΔE / (E_in + W_mech(printed)),
+//!
+//! by the trapezoidal rule on every step of the window (1000 per period by default; the error
+//! is ~1e-6 relative). Uniaxially the printed law is the derived one and nothing changes.
+
+use super::cases::PaperCase;
+use crate::case::Case;
+use crate::error::HostError;
+use crate::lambda_max::{printed_rate, reintegrate_printed};
+use crate::progress::Progress;
+use crate::report::CycleMetrics;
+use crate::simulation::{self, Grid, Request};
+use crate::sweep::PointResult;
+use deg_core::Loading;
+
+/// The case's window metrics with λv following the printed law.
+pub fn evaluate(case: &PaperCase) -> Result<PointResult, HostError> {
+    let c = Case::cosine(&case.settings())?;
+    let window = c.window()?;
+    let dt = c.dt_s();
+    let sc = &c.scenario;
+    let spec = &sc.spec;
+    let request = Request {
+        spec,
+        excitation: c.excitation(),
+        dt_s: dt,
+        steps: c.steps()?,
+        windows: vec![window],
+        grids: vec![Grid {
+            start: window.start,
+            end: window.end,
+            every: 1,
+        }],
+        cycles: false,
+    };
+    let outcome = simulation::run(
+        &request,
+        sc.engine,
+        sc.precision,
+        sc.rtol,
+        &Progress::hidden(),
+    )?;
+    let v0 = spec.volume_m3();
+    let mut metrics = CycleMetrics::from_energies(&outcome.windows[0], v0);
+    let original = outcome.samples[0].clone();
+    let mut grids = vec![original.clone()];
+    if spec.loading == Loading::Equibiaxial && !spec.branches.is_empty() {
+        reintegrate_printed(spec, c.excitation(), dt, &mut grids);
+        let exc = c.excitation();
+        let mu = spec.shear_modulus_pa;
+        let loading = spec.loading;
+        let m = 2.0;
+        // Integrands at each sample: m V0 ΔS λ̇ and V0 Σ F λ̇v (W).
+        let power = |k: usize| -> (f64, f64) {
+            let (a, b) = (&original[k], &grids[0][k]);
+            let rate = exc.stretch_rate(b.t);
+            let kin = loading.kinematics(b.stretch);
+            let dv: f64 = spec
+                .branches
+                .iter()
+                .zip(&b.viscous_stretch)
+                .map(|(br, &lv)| {
+                    let bm = br.beta * mu;
+                    loading.viscous_force(bm, &kin, lv)
+                        * printed_rate(bm * br.gamma_dot_per_pa_s, b.stretch, lv)
+                })
+                .sum();
+            (m * v0 * (b.stress_1_pa - a.stress_1_pa) * rate, v0 * dv)
+        };
+        let (mut dw, mut dv) = (0.0, 0.0);
+        for k in 1..original.len() {
+            let h = original[k].t - original[k - 1].t;
+            let (p0, q0) = power(k - 1);
+            let (p1, q1) = power(k);
+            dw += 0.5 * h * (p0 + p1);
+            dv += 0.5 * h * (q0 + q1);
+        }
+        let to_kj = 1e-3 / v0;
+        metrics.w_mech += dw * to_kj;
+        metrics.d_viscous = dv * to_kj;
+        let invested = metrics.e_in + metrics.w_mech;
+        metrics.eta = if invested != 0.0 {
+            metrics.delta_e / invested
+        } else {
+            0.0
+        };
+    }
+    let min_stress_pa = grids[0]
+        .iter()
+        .map(|s| s.stress_1_pa.min(s.stress_2_pa))
+        .fold(f64::INFINITY, f64::min);
+    Ok(PointResult {
+        metrics,
+        min_stress_pa,
+        window_s: window.times(dt),
+        engine: sc.engine,
+        warnings: c.warnings(&outcome),
+    })
+}
