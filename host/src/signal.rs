@@ -98,9 +98,12 @@ impl Pchip {
             let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
             for i in 1..n - 1 {
                 if d[i - 1] * d[i] > 0.0 {
-                    let w1 = 2.0 * h[i] + h[i - 1];
-                    let w2 = h[i] + 2.0 * h[i - 1];
-                    slope[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i]);
+                    // The weighted harmonic mean (w1 + w2)/(w1/d[i−1] + w2/d[i]) with
+                    // w1 = 2h[i] + h[i−1], w2 = h[i] + 2h[i−1], in terms of the share
+                    // a = h[i]/(h[i−1] + h[i]) so that no sum of steps can overflow.
+                    let a = 1.0 / (1.0 + h[i - 1] / h[i]);
+                    let m = 3.0 / ((1.0 + a) / d[i - 1] + (2.0 - a) / d[i]);
+                    slope[i] = if m.is_finite() { m } else { 0.0 };
                 }
             }
             slope[0] = end_slope(
@@ -163,12 +166,10 @@ impl Pchip {
                 let s = (x - self.t[i]) / h;
                 let d00 = 6.0 * s * (s - 1.0) / h;
                 let d10 = (1.0 - s) * (1.0 - 3.0 * s);
-                let d01 = -d00;
                 let d11 = s * (3.0 * s - 2.0);
-                d00 * self.y[i]
-                    + d10 * self.slope[i]
-                    + d01 * self.y[i + 1]
-                    + d11 * self.slope[i + 1]
+                // d00·y[i] + d01·y[i+1] with d01 = −d00, as one difference (each product alone
+                // can overflow on a very short segment).
+                d00 * (self.y[i] - self.y[i + 1]) + d10 * self.slope[i] + d11 * self.slope[i + 1]
             }
         }
     }
@@ -181,13 +182,21 @@ impl Pchip {
 
 /// The three-point end slope of Fritsch–Carlson, limited to keep monotonicity.
 fn end_slope(h0: f64, h1: f64, d0: f64, d1: f64) -> f64 {
-    let m = ((2.0 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
-    if m * d0 <= 0.0 {
+    // ((2h0 + h1)·d0 − h0·d1)/(h0 + h1), as d0 + w·(d0 − d1) with w = h0/(h0 + h1) ≤ 1: the
+    // products of a long step and a steep slope would overflow.
+    let w = 1.0 / (1.0 + h1 / h0);
+    let m = d0 + w * d0 - w * d1;
+    let m = if m * d0 <= 0.0 {
         0.0
     } else if d0 * d1 <= 0.0 && m.abs() > 3.0 * d0.abs() {
         3.0 * d0
     } else {
         m
+    };
+    if m.is_finite() {
+        m
+    } else {
+        d0 // the secant: finite, and monotone
     }
 }
 

@@ -266,6 +266,10 @@ pub fn parse(
     })
 }
 
+/// The largest rate of change between two rows (far beyond anything physical; the
+/// interpolant's arithmetic stays finite below it).
+const MAX_RATE: f64 = 1e300;
+
 /// The rate of change between the previous row and this one must be finite (a step of a
 /// few ulps between two times whose values differ overflows the interpolant's slopes).
 fn steep(
@@ -282,12 +286,14 @@ fn steep(
     };
     let h = (t - t0) - (t_prev - t0); // the step the interpolant sees
     let rate = (v - v_prev) / h;
-    if rate.is_finite() {
+    // The interpolant's slopes and derivative are small multiples of this rate.
+    if rate.abs() <= MAX_RATE {
         Ok(())
     } else {
         Err(format!(
             "column `{name}`: the change from {v_prev}{unit} to {v}{unit} in {h:e} s since \
-             the previous row is too steep to interpolate (expected a finite rate of change)"
+             the previous row is too steep to interpolate (expected a rate of change below \
+             {MAX_RATE:e}{unit} per s)"
         ))
     }
 }
@@ -448,6 +454,28 @@ mod tests {
         assert!(m.starts_with("t.csv:4: 3 fields"), "{m}");
         let m = message("\n\ntime_s,lambda\n0,1\n");
         assert!(m.starts_with("t.csv:3: missing column `stretch`"), "{m}");
+    }
+
+    /// Accepted traces give a finite interpolant within the samples' range everywhere, even
+    /// with steps of wildly different lengths (a tiny step beside a huge one).
+    #[test]
+    fn interpolant_is_finite_for_extreme_steps() {
+        for text in [
+            "time_s,stretch\n0,2\n1e-300,2.5\n1e13,2.6\n",
+            "time_s,stretch\n0,2.6\n1e13,2.5\n1.0000000000001e13,2\n",
+            "time_s,stretch\n0,2\n1e-300,20\n2e-300,0.2\n1e13,20\n",
+        ] {
+            let Ok(t) = parse_str(text) else { continue };
+            for i in 0..=1000 {
+                let x = t.span_s * f64::from(i) / 1000.0;
+                for x in [x, x * 1e-300, 0.5e-300 * f64::from(i)] {
+                    let l = t.excitation.stretch(x);
+                    assert!((0.2..=20.0).contains(&l), "{text:?}: stretch({x}) = {l}");
+                    let r = t.excitation.stretch_rate(x);
+                    assert!(r.is_finite(), "{text:?}: stretch_rate({x}) = {r}");
+                }
+            }
+        }
     }
 
     #[test]
