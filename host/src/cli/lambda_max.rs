@@ -95,6 +95,7 @@ pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
             "--format csv: deg lambda-max prints a table or JSON".into(),
         ));
     }
+    super::run::check_outputs(a.out.as_deref(), None)?;
     let sc = scenario(&a.scenario)?;
     let cfg = Config {
         warmup_s: a.warmup,

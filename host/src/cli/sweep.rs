@@ -90,6 +90,7 @@ pub fn execute(a: &SweepArgs) -> Result<(), HostError> {
             )));
         }
     }
+    super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
     let base = a.scenario.settings()?;
     let points = sweep::run(&base, &a.x, a.y.as_ref(), &Progress::stderr())?;
     let text = match a.format {

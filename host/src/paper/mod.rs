@@ -411,6 +411,8 @@ pub fn reproduce(opts: &Options, progress: &Progress) -> Result<Reproduction, Ho
     if let Some(dir) = &opts.out {
         std::fs::create_dir_all(dir)
             .map_err(|e| HostError::Runtime(format!("cannot create {}: {e}", dir.display())))?;
+        // Fail now, not after the run, if nothing can be written there.
+        crate::atomic_write::check_writable(&dir.join("comparison.txt"))?;
     }
     let mut reg = Registry::default();
     let row_ids = rows::register(&mut reg, opts);
