@@ -174,6 +174,11 @@ impl Pchip {
         }
     }
 
+    /// The sample times and values.
+    pub fn samples(&self) -> (&[f64], &[f64]) {
+        (&self.t, &self.y)
+    }
+
     /// First and last sample times.
     pub fn span(&self) -> (f64, f64) {
         (self.t[0], self.t[self.t.len() - 1])

@@ -946,6 +946,52 @@ fn plot_directory_under_a_file() {
     );
 }
 
+/// An output that would replace an input is refused before anything is read or written.
+#[test]
+fn out_that_is_the_trace() {
+    let trace: &[u8] = b"time_s,stretch\n0,2.5\n1,2.6\n";
+    let dir = setup(&[("t.csv", trace)]);
+    fails(
+        dir.path(),
+        &["replay", "t.csv", "--out", "./t.csv"],
+        2,
+        &["deg: usage error: --out ./t.csv: that is the input file t.csv, which the output would replace"],
+        &["t.csv"],
+    );
+    assert_eq!(std::fs::read(dir.path().join("t.csv")).unwrap(), trace);
+}
+
+#[test]
+fn out_that_is_the_scenario() {
+    let dir = setup(&[("s.toml", b"model = \"hyp\"\n")]);
+    fails(
+        dir.path(),
+        &["cycle", "--scenario", "s.toml", "--out", "s.toml"],
+        2,
+        &["deg: usage error: --out s.toml: that is the input file s.toml"],
+        &["s.toml"],
+    );
+}
+
+#[test]
+fn calibration_out_that_is_the_data() {
+    let dir = setup(&[("cal.csv", b"stretch,eps_r\n1,6\n")]);
+    fails(
+        dir.path(),
+        &[
+            "calibrate",
+            "permittivity",
+            "--data",
+            "cal.csv",
+            "--out",
+            "cal.csv",
+        ],
+        2,
+        &["deg: usage error: --out cal.csv: that is the input file cal.csv"],
+        &["cal.csv"],
+    );
+}
+
 // ---- calibration CSV ---------------------------------------------------------------------
 
 #[test]

@@ -121,6 +121,7 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
                     mechanical::MAX_BRANCHES
                 )));
             }
+            crate::cli::run::check_not_input(out.as_deref(), &[data.as_path()])?;
             let d = data::read_tensile(data)?;
             let fit = mechanical::fit(&d, *branches).map_err(|e| of_data(e, data))?;
             let mut staged = Staged::default();
@@ -148,6 +149,7 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
                     "--a {a}: must be a finite number > 0"
                 )));
             }
+            crate::cli::run::check_not_input(out.as_deref(), &[data.as_path()])?;
             let d = data::read_permittivity(data)?;
             let fit = permittivity::fit(&d, *a).map_err(|e| of_data(e, data))?;
             let mut staged = Staged::default();

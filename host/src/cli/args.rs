@@ -245,6 +245,11 @@ impl ScenarioArgs {
         s
     }
 
+    /// The scenario files read (outputs must not replace them).
+    pub fn inputs(&self) -> Vec<&std::path::Path> {
+        self.scenario.iter().map(PathBuf::as_path).collect()
+    }
+
     /// Preset ← scenario files (in order) ← flags.
     pub fn settings(&self) -> Result<Settings, HostError> {
         let mut s = Settings::default();

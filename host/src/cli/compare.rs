@@ -79,6 +79,9 @@ pub fn execute(a: &CompareArgs) -> Result<(), HostError> {
         }
     }
     super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
+    let mut inputs = a.scenario.inputs();
+    inputs.extend(a.trace.as_deref());
+    super::run::check_not_input(a.out.as_deref(), &inputs)?;
     let dt = case.dt_s();
     let progress = Progress::stderr();
     let windows: Vec<StepRange> = if case.trace.is_some() {

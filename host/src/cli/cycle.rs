@@ -80,6 +80,7 @@ pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
     let window = case.window()?;
     let steps = case.steps()?;
     super::run::check_outputs(a.out.as_deref(), None)?;
+    super::run::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
     let sc = &case.scenario;
     let request = Request {
         spec: &sc.spec,

@@ -84,6 +84,9 @@ pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
     let case = Case::trace(&a.scenario.settings()?, &a.trace)?;
     let steps = case.steps()?;
     super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
+    let mut inputs = a.scenario.inputs();
+    inputs.push(&a.trace);
+    super::run::check_not_input(a.out.as_deref(), &inputs)?;
     let dt = case.dt_s();
     let sc = &case.scenario;
     let volume = sc.spec.volume_m3();

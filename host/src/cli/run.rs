@@ -92,6 +92,26 @@ pub fn check_outputs(out: Option<&Path>, plot: Option<&Path>) -> Result<(), Host
     Ok(())
 }
 
+/// Refuses an `--out` that is one of the files being read (the trace, a scenario file): the
+/// output would replace the input.
+pub fn check_not_input(out: Option<&Path>, inputs: &[&Path]) -> Result<(), HostError> {
+    let Some(out) = out else { return Ok(()) };
+    let Ok(target) = std::fs::canonicalize(out) else {
+        return Ok(()); // it does not exist yet, so it is no input
+    };
+    for input in inputs {
+        if std::fs::canonicalize(input).is_ok_and(|i| i == target) {
+            return Err(HostError::Usage(format!(
+                "--out {}: that is the input file {}, which the output would replace; \
+                 write to another file",
+                out.display(),
+                input.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The cycle drawn as loops: the energy window if the run contains it, else the last period.
 pub fn loop_range(case: &Case, steps: u64) -> StepRange {
     match case.nominal_window() {
@@ -149,6 +169,7 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
     let case = Case::cosine(&a.scenario.settings()?)?;
     let steps = case.steps()?;
     check_outputs(a.out.as_deref(), a.plot.as_deref())?;
+    check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
     let dt = case.dt_s();
     let mut grids = vec![series_grid(a.from, a.every, dt, steps)?];
     let loops = loop_range(&case, steps);
