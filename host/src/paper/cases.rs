@@ -26,7 +26,9 @@ pub struct PaperCase {
     pub ri_ohm: f64,
     /// Diode law.
     pub diode: DiodeChoice,
-    /// Start of the one-period energy window, s (the paper's 200 s).
+    /// The energy window is the cycle (λ minimum to λ minimum) that starts at the first minimum
+    /// of λ at or after this time, s (the paper's "one cycle after 200 s"; see
+    /// [`PaperCase::window_start`]).
     pub window_start_s: f64,
     /// Consistent electrostrictive stress instead of the paper's substituted one (VE only).
     pub consistent_stress: bool,
@@ -80,6 +82,17 @@ impl PaperCase {
         self
     }
 
+    /// The start of the energy window: the first minimum of λ at or after `window_start_s`,
+    /// t = k/f (MODEL.md §7: "one cycle after 200 s"; λ(t) = λo − Λ cos 2πft has its minima
+    /// at whole periods). For f = 0.1, 1, 10 Hz it is 200 s itself. Where 200 f is not an
+    /// integer, a window [200, 200 + T] would start mid-cycle, and before the viscous state is
+    /// periodic its W_mech depends on that phase: VC, 1 Hz, 1 GΩ, reference: η = 46.02 % over
+    /// [200, 201] s, 46.45 % over [200.5, 201.5] s, 46.19 % over [900, 901] and [900.5, 901.5].
+    pub fn window_start(&self) -> f64 {
+        let f = self.frequency_hz;
+        (self.window_start_s * f - 1e-9).ceil() / f
+    }
+
     /// The settings of this case (as `deg cycle` flags would give them).
     pub fn settings(&self) -> Settings {
         let o = || Origin::Preset("paper".into());
@@ -116,7 +129,7 @@ impl PaperCase {
                 },
                 o(),
             )),
-            window_start_s: f(self.window_start_s),
+            window_start_s: f(self.window_start()),
             steps_per_cycle: Some(Sourced::new(self.steps_per_cycle, o())),
             engine: Some(Sourced::new(self.engine, o())),
             rtol: f(self.rtol),
@@ -130,8 +143,8 @@ impl PaperCase {
         let mut s = format!(
             "{} diode, window [{}, {}] s",
             diode_name(self.diode),
-            fmt_time(self.window_start_s),
-            fmt_time(self.window_start_s + t)
+            fmt_time(self.window_start()),
+            fmt_time(self.window_start() + t)
         );
         if self.window_start_s >= STABILISED_WINDOW_S {
             s.push_str(" (stabilised)");
@@ -168,8 +181,8 @@ impl PaperCase {
             self.rext_ohm,
             diode_name(self.diode),
         );
-        if self.window_start_s != 200.0 {
-            c.push_str(&format!(" --window-start {}", self.window_start_s));
+        if self.window_start() != 200.0 {
+            c.push_str(&format!(" --window-start {}", self.window_start()));
         }
         if self.consistent_stress {
             c.push_str(" --stress-form consistent");
@@ -213,7 +226,31 @@ pub fn model_name(m: PaperModel) -> &'static str {
     }
 }
 
-/// 200 → "200", 200.5 → "200.5", 200.1 → "200.1".
+/// 200 → "200", 200.5 → "200.5", 200.0928505 → "200.0929".
 pub fn fmt_time(t: f64) -> String {
-    crate::paper::figure::trim_number(&format!("{t:.6}"))
+    crate::paper::figure::trim_number(&format!("{t:.4}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_window_starts_at_a_minimum_of_lambda() {
+        let case = |f| PaperCase {
+            frequency_hz: f,
+            ..PaperCase::table(PaperModel::Vc)
+        };
+        for f in [0.1, 1.0, 10.0] {
+            assert_eq!(case(f).window_start(), 200.0);
+        }
+        let c = case(2.154);
+        let t = c.window_start();
+        assert!((200.0..200.0 + 1.0 / 2.154).contains(&t));
+        assert!(((t * 2.154).round() - t * 2.154).abs() < 1e-9);
+        assert_eq!(
+            c.reading(),
+            "no-reverse diode, window [200.0929, 200.5571] s"
+        );
+    }
 }

@@ -11,8 +11,9 @@
 //! over f, the range of the efficiency differences over f) say so in their engine.
 //!
 //! # Readings
-//! The paper's own: window [200, 200 + T] (MODEL.md §7), derived evolution law, substituted
-//! VE stress (§5), the diode without reverse current for the energy tables and the Shockley law
+//! The paper's own: the cycle after 200 s (MODEL.md §7; [200, 200 + T] at the tables' 0.1 and
+//! 1 Hz, at other f the cycle from the first minimum of λ at or after 200 s,
+//! [`cases::PaperCase::window_start`]), derived evolution law, substituted VE stress (§5), the diode without reverse current for the energy tables and the Shockley law
 //! for the equal-capacitance efficiencies (§4). Each row names its reading; rows marked
 //! alternative (`primary: false`) recompute it under another one (the other diode law, the
 //! stabilised window [900, 900 + T], the consistent stress, …) so that every deviation from
@@ -289,7 +290,7 @@ const CORE_MS_PER_STEP: f64 = 1.4e-4;
 
 /// Estimated CPU cost of a case, ms.
 fn run_cost(case: &PaperCase) -> f64 {
-    let cycles = (case.window_start_s + 1.0 / case.frequency_hz) * case.frequency_hz;
+    let cycles = (case.window_start() + 1.0 / case.frequency_hz) * case.frequency_hz;
     match case.engine {
         Engine::Reference => {
             cycles * REFERENCE_MS_PER_CYCLE * if case.rtol < 1e-9 { 2.0 } else { 1.0 }

@@ -868,7 +868,7 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
     // η over f (Fig. CompEtaLo).
     let t = "change of η over f (text, Fig. CompEtaLo)";
     let reading =
-        format!("no-reverse diode, window [200, 200 + T] s, {n_f} frequencies in [0.1, 10] Hz");
+        format!("no-reverse diode, the cycle from the first λ minimum at or after 200 s, {n_f} frequencies in [0.1, 10] Hz");
     // The same change read off the decades f = 0.1, 1, 10 Hz only (a coarse grid).
     let decades = |c: &[usize]| -> Result<f64, String> {
         let picks: Vec<usize> = c
@@ -947,7 +947,7 @@ pub fn build(reg: &Registry, ids: &RowIds, opts: &Options) -> Vec<Row> {
         None,
         ratio,
         "reference, rtol 1e-8".into(),
-        format!("no-reverse diode, window [200, 200 + T] s, {n_f} frequencies in [0.1, 10] Hz"),
+        format!("no-reverse diode, the cycle from the first λ minimum at or after 200 s, {n_f} frequencies in [0.1, 10] Hz"),
         true,
         "paper: viscous dissipation dominates the leakage at every frequency (> 1)".into(),
         "deg sweep --x frequency=0.1:10:25:log --engine reference --diode no-reverse".into(),
