@@ -1,7 +1,7 @@
 //! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
-use crate::error::HostError;
+use crate::error::{number, HostError};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::signal::Excitation;
@@ -13,15 +13,6 @@ use std::path::Path;
 /// The most steps a run may take: 10^10, about 20 minutes of the core at 130 ns per step (a
 /// longer run is almost certainly a typo in --duration or --dt, or a trace in the wrong unit).
 pub const MAX_STEPS: u64 = 10_000_000_000;
-
-/// A number of seconds for a message: plain when readable, else in exponent form.
-fn secs(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
 
 /// A scenario and what drives it.
 pub struct Case {
@@ -95,9 +86,9 @@ impl Case {
                 if d > t.span_s * (1.0 + 1e-12) + 0.5 * dt {
                     return Err(HostError::Usage(format!(
                         "--duration {} s is longer than the trace {} ({} s from its first row)",
-                        secs(d),
+                        number(d),
                         t.path.display(),
-                        secs(t.span_s)
+                        number(t.span_s)
                     )));
                 }
                 let start = self.scenario.window_start_s;
@@ -105,9 +96,9 @@ impl Case {
                     return Err(HostError::Usage(format!(
                         "--window-start {} s is not before the end of the run on the trace {} \
                          ({} s): no cycle can start there; lower --window-start",
-                        secs(start),
+                        number(start),
                         t.path.display(),
-                        secs(d)
+                        number(d)
                     )));
                 }
                 (d, (d / dt * (1.0 + 1e-12)).floor())
@@ -124,16 +115,16 @@ impl Case {
             return Err(HostError::Usage(format!(
                 "the run ({} s) is shorter than one time step ({} s): lengthen --duration or \
                  shorten --dt",
-                secs(d),
-                secs(dt)
+                number(d),
+                number(dt)
             )));
         }
         if steps > MAX_STEPS as f64 {
             return Err(HostError::Usage(format!(
                 "the run ({} s at dt = {} s) would take {steps:.3e} steps, more than the {:e} \
                  allowed: shorten --duration (or the trace) or lengthen --dt",
-                secs(d),
-                secs(dt),
+                number(d),
+                number(dt),
                 MAX_STEPS as f64
             )));
         }
@@ -151,9 +142,9 @@ impl Case {
             let (a, b) = w.times(dt);
             return Err(HostError::Usage(format!(
                 "the energy window [{}, {}] s ends after the run ({} s): lengthen --duration or lower --window-start",
-                secs(a),
-                secs(b),
-                secs(steps as f64 * dt)
+                number(a),
+                number(b),
+                number(steps as f64 * dt)
             )));
         }
         Ok(w)

@@ -120,9 +120,10 @@ fn require(
     if v.value.is_finite() && ok(v.value) {
         Ok(v.value)
     } else {
-        Err(v
-            .origin
-            .error(format!("{key} = {}: expected {expected}", v.value)))
+        Err(v.origin.error(format!(
+            "{key} = {}: expected {expected}",
+            crate::error::number(v.value)
+        )))
     }
 }
 
@@ -254,8 +255,10 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
             s.stretch_max.as_ref().map(|v| &v.origin),
         ]);
         return Err(culprit.error(format!(
-            "the stretch λo ± Λ = {mean} ± {amp} leaves the accepted range [{lo}, {hi}] \
-             (options.stretch_min/stretch_max)"
+            "the stretch λo ± Λ = {} ± {} leaves the accepted range [{lo}, {hi}] \
+             (options.stretch_min/stretch_max)",
+            crate::error::number(mean),
+            crate::error::number(amp)
         )));
     }
     let frequency = require(
@@ -331,7 +334,8 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
             s.dt_max_s.as_ref().map(|m| &m.origin),
         ]);
         return Err(origin.error(format!(
-            "time step {dt_s} s exceeds options.dt_max_s = {} s (raise --dt-max or shorten the step)",
+            "time step {} s exceeds options.dt_max_s = {} s (raise --dt-max or shorten the step)",
+            crate::error::number(dt_s),
             spec.options.dt_max_s
         )));
     }
@@ -578,7 +582,12 @@ fn at_setting(e: ParamError, s: &Settings) -> HostError {
         _ => None,
     }
     .unwrap_or(Origin::Default);
-    origin.error(format!("{} = {}: expected {}", f, e.value, e.expected))
+    origin.error(format!(
+        "{} = {}: expected {}",
+        f,
+        crate::error::number(e.value),
+        e.expected
+    ))
 }
 
 #[cfg(test)]

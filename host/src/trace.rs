@@ -10,7 +10,7 @@
 //! samples it at its fixed step, the reference integrates it. Time is measured from the first
 //! row (a trace whose first time is t0 runs as if it started at 0).
 
-use crate::error::HostError;
+use crate::error::{number, HostError};
 use crate::signal::{Pchip, TraceExcitation};
 use std::path::{Path, PathBuf};
 
@@ -183,8 +183,10 @@ pub fn parse(
                 return Err(err(
                     line,
                     format!(
-                        "column `time_s`: {t} s is not after the previous row's {prev} s \
-                         (time must increase strictly)"
+                        "column `time_s`: {} s is not after the previous row's {} s \
+                         (time must increase strictly)",
+                        number(t),
+                        number(prev)
                     ),
                 ));
             }
@@ -205,16 +207,21 @@ pub fn parse(
         if l <= 0.0 {
             return Err(err(
                 line,
-                format!("column `stretch`: {l} is not > 0 (a stretch is positive)"),
+                format!(
+                    "column `stretch`: {} is not > 0 (a stretch is positive)",
+                    number(l)
+                ),
             ));
         }
         if l < limits.stretch_min || l > limits.stretch_max {
             return Err(err(
                 line,
                 format!(
-                    "column `stretch`: {l} is outside the core's limits [{}, {}] \
+                    "column `stretch`: {} is outside the core's limits [{}, {}] \
                      (options.stretch_min/stretch_max, flags --stretch-min/--stretch-max)",
-                    limits.stretch_min, limits.stretch_max
+                    number(l),
+                    limits.stretch_min,
+                    limits.stretch_max
                 ),
             ));
         }
@@ -225,7 +232,8 @@ pub fn parse(
                 return Err(err(
                     line,
                     format!(
-                        "column `battery_v`: |{b}| V exceeds options.battery_max_v = {} V (flag --battery-max)",
+                        "column `battery_v`: |{}| V exceeds options.battery_max_v = {} V (flag --battery-max)",
+                        number(b),
                         limits.battery_max_v
                     ),
                 ));
@@ -291,9 +299,11 @@ fn steep(
         Ok(())
     } else {
         Err(format!(
-            "column `{name}`: the change from {v_prev}{unit} to {v}{unit} in {h:e} s since \
+            "column `{name}`: the change from {}{unit} to {}{unit} in {h:e} s since \
              the previous row is too steep to interpolate (expected a rate of change below \
-             {MAX_RATE:e}{unit} per s)"
+             {MAX_RATE:e}{unit} per s)",
+            number(v_prev),
+            number(v)
         ))
     }
 }

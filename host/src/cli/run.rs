@@ -68,8 +68,9 @@ pub fn series_grid(from: Option<f64>, every: u64, dt: f64, steps: u64) -> Result
     let start = (from / dt * (1.0 - 1e-12)).ceil() as u64;
     if start > steps {
         return Err(HostError::Usage(format!(
-            "--from {from} s is after the end of the run ({} s)",
-            steps as f64 * dt
+            "--from {} s is after the end of the run ({} s)",
+            crate::error::number(from),
+            crate::error::number(steps as f64 * dt)
         )));
     }
     Ok(Grid {
