@@ -2,8 +2,9 @@
 //! trace CSV, scenario TOML, calibration CSV, flags and their combinations, output paths —
 //! ends with a message that says where (file:line[:column], or the flag) and what was
 //! expected, exit status 2 for a usage error and 1 for a failure at run time, no panic, and no
-//! output file, not even a hidden temporary one. Cases found by the fuzz targets (fuzz/,
-//! scripts/fuzz) are at the end, their inputs inline. Error messages: docs/errors.md.
+//! output file, not even a hidden temporary one. Numeric edge cases of the kind the fuzz
+//! targets (fuzz/, scripts/fuzz) explore are at the end, and every crash or hang the fuzzer
+//! finds goes there too, its input inline. Error messages: docs/errors.md.
 
 use std::path::Path;
 use std::process::Command;
@@ -1190,7 +1191,7 @@ fn calibration_flags_out_of_range() {
     );
 }
 
-// ---- found by the fuzz targets (fuzz/, scripts/fuzz) -------------------------------------
+// ---- numeric edge cases (found while writing the fuzz targets; add fuzzer finds here) ----
 
 /// Times far from the first one lose their difference once it is subtracted (trace time is
 /// measured from the first row): 1 and 2 both become 1e20 s.
