@@ -2,10 +2,11 @@
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
 use crate::error::{number, HostError};
+use crate::progress::Progress;
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::signal::Excitation;
-use crate::simulation::{Outcome, StepRange};
+use crate::simulation::{self, Grid, Outcome, Request, StepRange};
 use crate::trace::{self, Trace, TraceLimits};
 use deg_core::CycleSummary;
 use std::path::Path;
@@ -23,6 +24,27 @@ pub struct Case {
 }
 
 impl Case {
+    /// Runs the case to the end of its window on its engine, with the window's energies and
+    /// every step of the window sampled (`deg cycle`, a sweep point, the paper's rows).
+    pub fn run_window(&self, progress: &Progress) -> Result<Outcome, HostError> {
+        let window = self.window()?;
+        let sc = &self.scenario;
+        let request = Request {
+            spec: &sc.spec,
+            excitation: self.excitation(),
+            dt_s: self.dt_s(),
+            steps: self.steps()?,
+            windows: vec![window],
+            grids: vec![Grid {
+                start: window.start,
+                end: window.end,
+                every: 1,
+            }],
+            cycles: false,
+        };
+        simulation::run(&request, sc.engine, sc.precision, sc.rtol, progress)
+    }
+
     /// The scenario's cosine drive.
     pub fn cosine(settings: &Settings) -> Result<Case, HostError> {
         Ok(Case {

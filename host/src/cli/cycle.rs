@@ -8,7 +8,6 @@ use crate::progress::Progress;
 use crate::record::Sample;
 use crate::report::{format_metric, metrics_csv, short, CycleMetrics, KEYS, LABELS};
 use crate::settings::{Engine, Published};
-use crate::simulation::{self, Grid, Request};
 use clap::Args;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -82,26 +81,7 @@ pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
     super::run::check_outputs(a.out.as_deref(), None)?;
     super::run::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
     let sc = &case.scenario;
-    let request = Request {
-        spec: &sc.spec,
-        excitation: case.excitation(),
-        dt_s: case.dt_s(),
-        steps,
-        windows: vec![window],
-        grids: vec![Grid {
-            start: window.start,
-            end: window.end,
-            every: 1,
-        }],
-        cycles: false,
-    };
-    let outcome = simulation::run(
-        &request,
-        sc.engine,
-        sc.precision,
-        sc.rtol,
-        &Progress::stderr(),
-    )?;
+    let outcome = case.run_window(&Progress::stderr())?;
     print_warnings(&case, &outcome);
     let metrics = CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3());
     let text = match a.format {

@@ -19,7 +19,6 @@ use crate::error::HostError;
 use crate::lambda_max::{printed_rate, reintegrate_printed};
 use crate::progress::Progress;
 use crate::report::CycleMetrics;
-use crate::simulation::{self, Grid, Request};
 use crate::sweep::PointResult;
 use deg_core::Loading;
 
@@ -30,26 +29,7 @@ pub fn evaluate(case: &PaperCase) -> Result<PointResult, HostError> {
     let dt = c.dt_s();
     let sc = &c.scenario;
     let spec = &sc.spec;
-    let request = Request {
-        spec,
-        excitation: c.excitation(),
-        dt_s: dt,
-        steps: c.steps()?,
-        windows: vec![window],
-        grids: vec![Grid {
-            start: window.start,
-            end: window.end,
-            every: 1,
-        }],
-        cycles: false,
-    };
-    let outcome = simulation::run(
-        &request,
-        sc.engine,
-        sc.precision,
-        sc.rtol,
-        &Progress::hidden(),
-    )?;
+    let outcome = c.run_window(&Progress::hidden())?;
     let v0 = spec.volume_m3();
     let mut metrics = CycleMetrics::from_energies(&outcome.windows[0], v0);
     let original = outcome.samples[0].clone();

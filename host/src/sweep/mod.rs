@@ -16,7 +16,6 @@ use crate::error::HostError;
 use crate::progress::Progress;
 use crate::report::CycleMetrics;
 use crate::settings::{Engine, Origin, Settings, Sourced};
-use crate::simulation::{self, Grid, Request};
 use clap::ValueEnum;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -264,28 +263,8 @@ pub struct PointResult {
 pub fn evaluate(settings: &Settings) -> Result<PointResult, HostError> {
     let case = Case::cosine(settings)?;
     let window = case.window()?;
-    let steps = case.steps()?;
     let sc = &case.scenario;
-    let request = Request {
-        spec: &sc.spec,
-        excitation: case.excitation(),
-        dt_s: case.dt_s(),
-        steps,
-        windows: vec![window],
-        grids: vec![Grid {
-            start: window.start,
-            end: window.end,
-            every: 1,
-        }],
-        cycles: false,
-    };
-    let outcome = simulation::run(
-        &request,
-        sc.engine,
-        sc.precision,
-        sc.rtol,
-        &Progress::hidden(),
-    )?;
+    let outcome = case.run_window(&Progress::hidden())?;
     let min_stress_pa = outcome.samples[0]
         .iter()
         .map(|s| s.stress_1_pa.min(s.stress_2_pa))
