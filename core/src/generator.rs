@@ -143,7 +143,6 @@ pub struct Generator<T, const N: usize, const K: usize> {
     /// (h, h_prev, w, b·h) of the last BDF2 coefficients: recomputed only when dt changes.
     bdf2_cache: (T, T, T, T),
     dt_prev: T,
-    battery: T,
     powers: Powers<T>,
     last: StepOutput<T, N>,
     cycles: CycleTracker<T, K>,
@@ -231,7 +230,6 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
             phi_d_prev: T::ZERO,
             battery_step_prev: T::ZERO,
             dt_prev: T::ZERO,
-            battery: initial.battery_v,
             powers: Powers::default(),
             last: StepOutput {
                 time_s: T::ZERO,
@@ -315,7 +313,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         );
         let battery = sanitize(
             input.battery_v,
-            self.battery,
+            self.last.battery_v,
             -o.battery_max_v,
             o.battery_max_v,
             &mut flags,
@@ -358,7 +356,7 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         // the two steps), or after a jump in Q (the last step moved Q by more than half of
         // itself), BDF2's history would extrapolate what came before and overshoot (by 30 %
         // after a 0 → 4 kV → 0 battery pulse); restart with backward Euler.
-        let battery_step = battery - self.battery;
+        let battery_step = battery - self.last.battery_v;
         let battery_kink = (battery_step - self.battery_step_prev).abs()
             > T::from_f64(0.5) * (battery_step.abs() + self.battery_step_prev.abs());
         let restart =
@@ -440,7 +438,6 @@ impl<T: Real, const N: usize, const K: usize> Generator<T, N, K> {
         self.kin = kin1;
         self.viscous_stretch = lv1;
         self.viscous_force = forces1;
-        self.battery = battery;
         self.powers = powers1;
         self.write_output(time, &kin1, battery, cap, &node, s1, s2, flags);
         &self.last
