@@ -9,9 +9,14 @@
 //! belong to the cycle that ends there. The stretch before the first detected minimum belongs
 //! to no cycle.
 
+mod history;
+mod partial;
+
+pub use history::CycleHistory;
+
 use crate::energy::{Energies, EnergyAccumulator, EnergyScales};
 use crate::real::Real;
-use heapless::Deque;
+use partial::Partial;
 
 /// One completed cycle.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -93,7 +98,7 @@ impl<T: Real> StepExtremes<T> {
             instability: T::ZERO,
         }
     }
-    fn none() -> Self {
+    pub(super) fn none() -> Self {
         StepExtremes {
             min_stress_pa: T::MAX,
             field_v_per_m: -T::MAX,
@@ -103,7 +108,7 @@ impl<T: Real> StepExtremes<T> {
     }
     /// The worse of each: the smaller stress, the larger field and ratios.
     #[inline(always)]
-    fn worst(&self, o: &Self) -> Self {
+    pub(super) fn worst(&self, o: &Self) -> Self {
         StepExtremes {
             min_stress_pa: self.min_stress_pa.min(o.min_stress_pa),
             field_v_per_m: self.field_v_per_m.max(o.field_v_per_m),
@@ -120,94 +125,6 @@ enum Phase {
     /// Waiting for λ to fall below the running maximum − hysteresis.
     SeekingMaximum,
 }
-
-/// Steps summed plainly before their block joins the compensated sums: a block of 16 loses at
-/// most ~16 roundings of its own size, and the compensated add runs once per block, not per step.
-const BLOCK: u8 = 16;
-
-/// Per-cycle accumulation of what happened since the opening boundary.
-#[derive(Clone, Copy, Debug, Default)]
-struct Partial<T> {
-    energies: EnergyAccumulator<T>,
-    /// Unscaled increments of the open block (see [`EnergyScales`]), all of one step length.
-    block: Energies<T>,
-    /// The factors of the open block.
-    block_scales: EnergyScales<T>,
-    block_len: u8,
-    worst: StepExtremes<T>,
-    stretch_min: T,
-    stretch_max: T,
-}
-
-impl<T: Real> Partial<T> {
-    fn empty() -> Self {
-        Self {
-            energies: EnergyAccumulator::new(),
-            block: Energies::default(),
-            block_scales: EnergyScales::default(),
-            block_len: 0,
-            worst: StepExtremes::none(),
-            stretch_min: T::MAX,
-            stretch_max: -T::MAX,
-        }
-    }
-    #[inline(always)]
-    fn add(
-        &mut self,
-        raw: Energies<T>,
-        half_step_s: T,
-        scales: &EnergyScales<T>,
-        x: &StepExtremes<T>,
-        stretch: T,
-    ) {
-        if self.block_scales.half_step_s != half_step_s {
-            self.start_block(half_step_s, scales);
-        }
-        self.block.accumulate(&raw);
-        self.block_len += 1;
-        if self.block_len >= BLOCK {
-            self.flush();
-        }
-        self.worst = self.worst.worst(x);
-        self.stretch_min = self.stretch_min.min(stretch);
-        self.stretch_max = self.stretch_max.max(stretch);
-    }
-    /// Closes the open block and starts one with a new step length (rare: dt changed).
-    #[cold]
-    #[inline(never)]
-    fn start_block(&mut self, half_step_s: T, scales: &EnergyScales<T>) {
-        if self.block_len > 0 {
-            self.flush();
-        }
-        self.block_scales = EnergyScales {
-            half_step_s,
-            ..*scales
-        };
-    }
-    /// Scales the open block into the compensated sums.
-    #[inline(never)]
-    fn flush(&mut self) {
-        self.energies.add(&self.block_scales.apply(&self.block));
-        self.block = Energies::default();
-        self.block_len = 0;
-    }
-    /// The compensated total, the open block included.
-    fn total(&self) -> EnergyAccumulator<T> {
-        let mut e = self.energies;
-        e.add(&self.block_scales.apply(&self.block));
-        e
-    }
-    fn is_empty(&self) -> bool {
-        self.worst.min_stress_pa == T::MAX
-    }
-    fn merge(&mut self, o: &Self) {
-        self.energies.merge(&o.total());
-        self.worst = self.worst.worst(&o.worst);
-        self.stretch_min = self.stretch_min.min(o.stretch_min);
-        self.stretch_max = self.stretch_max.max(o.stretch_max);
-    }
-}
-
 /// The cycle detector: finds cycle boundaries, keeps the open cycle's sums, the energy window
 /// and the summary of the last completed cycle. Keep more summaries in a [`CycleHistory`].
 #[derive(Clone, Debug)]
@@ -406,64 +323,6 @@ impl<T: Real> CycleTracker<T> {
         self.last.as_ref()
     }
 }
-
-/// The last `K` (≥ 1) cycle summaries, oldest first, kept beside a model (no heap): feed it with
-/// [`CycleHistory::record`] after a step flagged [`crate::Flags::CYCLE_CLOSED`], or let
-/// [`crate::Generator::run_with_history`] do it.
-#[derive(Clone, Debug, Default)]
-pub struct CycleHistory<T, const K: usize> {
-    /// A `Deque` rather than `HistoryBuf`: its writes have no bounds-check panic path.
-    summaries: Deque<CycleSummary<T>, K>,
-}
-
-impl<T: Real, const K: usize> CycleHistory<T, K> {
-    /// Empty.
-    pub fn new() -> Self {
-        Self {
-            summaries: Deque::new(),
-        }
-    }
-
-    /// Appends `summary`, dropping the oldest when `K` are kept already.
-    pub fn push(&mut self, summary: CycleSummary<T>) {
-        if self.summaries.is_full() {
-            self.summaries.pop_front();
-        }
-        // Cannot fail: there is room now.
-        let _ = self.summaries.push_back(summary);
-    }
-
-    /// Appends the tracker's last cycle if a step with `flags` closed one.
-    #[inline]
-    pub fn record(&mut self, flags: crate::Flags, tracker: &CycleTracker<T>) {
-        if flags.contains(crate::Flags::CYCLE_CLOSED) {
-            if let Some(summary) = tracker.last() {
-                self.push(*summary);
-            }
-        }
-    }
-
-    /// The most recent summary.
-    pub fn last(&self) -> Option<&CycleSummary<T>> {
-        self.summaries.back()
-    }
-
-    /// The stored summaries, oldest first (at most `K`).
-    pub fn iter(&self) -> impl Iterator<Item = &CycleSummary<T>> {
-        self.summaries.iter()
-    }
-
-    /// Number of summaries stored (≤ `K`).
-    pub fn len(&self) -> usize {
-        self.summaries.len()
-    }
-
-    /// `true` if none is stored.
-    pub fn is_empty(&self) -> bool {
-        self.summaries.is_empty()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

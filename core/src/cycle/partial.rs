@@ -1,0 +1,92 @@
+//! The open cycle's sums: energies in blocks of steps, the extremes, the stretch range.
+
+use super::StepExtremes;
+use crate::energy::{Energies, EnergyAccumulator, EnergyScales};
+use crate::real::Real;
+
+/// Steps summed plainly before their block joins the compensated sums: a block of 16 loses at
+/// most ~16 roundings of its own size, and the compensated add runs once per block, not per step.
+const BLOCK: u8 = 16;
+
+/// Per-cycle accumulation of what happened since the opening boundary.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Partial<T> {
+    pub(super) energies: EnergyAccumulator<T>,
+    /// Unscaled increments of the open block (see [`EnergyScales`]), all of one step length.
+    pub(super) block: Energies<T>,
+    /// The factors of the open block.
+    pub(super) block_scales: EnergyScales<T>,
+    pub(super) block_len: u8,
+    pub(super) worst: StepExtremes<T>,
+    pub(super) stretch_min: T,
+    pub(super) stretch_max: T,
+}
+
+impl<T: Real> Partial<T> {
+    pub(super) fn empty() -> Self {
+        Self {
+            energies: EnergyAccumulator::new(),
+            block: Energies::default(),
+            block_scales: EnergyScales::default(),
+            block_len: 0,
+            worst: StepExtremes::none(),
+            stretch_min: T::MAX,
+            stretch_max: -T::MAX,
+        }
+    }
+    #[inline(always)]
+    pub(super) fn add(
+        &mut self,
+        raw: Energies<T>,
+        half_step_s: T,
+        scales: &EnergyScales<T>,
+        x: &StepExtremes<T>,
+        stretch: T,
+    ) {
+        if self.block_scales.half_step_s != half_step_s {
+            self.start_block(half_step_s, scales);
+        }
+        self.block.accumulate(&raw);
+        self.block_len += 1;
+        if self.block_len >= BLOCK {
+            self.flush();
+        }
+        self.worst = self.worst.worst(x);
+        self.stretch_min = self.stretch_min.min(stretch);
+        self.stretch_max = self.stretch_max.max(stretch);
+    }
+    /// Closes the open block and starts one with a new step length (rare: dt changed).
+    #[cold]
+    #[inline(never)]
+    fn start_block(&mut self, half_step_s: T, scales: &EnergyScales<T>) {
+        if self.block_len > 0 {
+            self.flush();
+        }
+        self.block_scales = EnergyScales {
+            half_step_s,
+            ..*scales
+        };
+    }
+    /// Scales the open block into the compensated sums.
+    #[inline(never)]
+    fn flush(&mut self) {
+        self.energies.add(&self.block_scales.apply(&self.block));
+        self.block = Energies::default();
+        self.block_len = 0;
+    }
+    /// The compensated total, the open block included.
+    pub(super) fn total(&self) -> EnergyAccumulator<T> {
+        let mut e = self.energies;
+        e.add(&self.block_scales.apply(&self.block));
+        e
+    }
+    pub(super) fn is_empty(&self) -> bool {
+        self.worst.min_stress_pa == T::MAX
+    }
+    pub(super) fn merge(&mut self, o: &Self) {
+        self.energies.merge(&o.total());
+        self.worst = self.worst.worst(&o.worst);
+        self.stretch_min = self.stretch_min.min(o.stretch_min);
+        self.stretch_max = self.stretch_max.max(o.stretch_max);
+    }
+}
