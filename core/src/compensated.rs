@@ -47,8 +47,15 @@ impl<T: Real> Compensated<T> {
         self.add(-other.correction);
     }
 
-    /// Flips the sign of the sum.
+    /// Adds −`other`, the same operations as merging its negated copy (negation is exact).
     #[inline]
+    pub fn merge_negated(&mut self, other: &Self) {
+        self.add(-other.sum);
+        self.add(other.correction);
+    }
+
+    /// Flips the sign of the sum.
+    #[cfg(test)]
     pub fn negate(&mut self) {
         self.sum = -self.sum;
         self.correction = -self.correction;

@@ -139,10 +139,12 @@ pub struct CycleTracker<T> {
     candidate_time: T,
     has_boundary: bool,
     boundary_time: T,
-    /// From the last boundary to the candidate minimum.
-    current: Partial<T>,
-    /// After the candidate minimum.
-    pending: Partial<T>,
+    /// The open cycle's two parts: `parts[open]` runs from the last boundary to the candidate
+    /// minimum (the current part), `parts[open ^ 1]` after it (the pending part). A boundary
+    /// turns the pending part into the current one by flipping `open`, not by copying it.
+    parts: [Partial<T>; 2],
+    /// Index of the current part, 0 or 1.
+    open: usize,
     completed: u32,
     last: Option<CycleSummary<T>>,
     /// Energies of the cycles closed since the window mark.
@@ -150,6 +152,11 @@ pub struct CycleTracker<T> {
     /// What `current + pending` held at the mark (subtracted once, when that cycle closes;
     /// `None` once subtracted, so that a close without a mark in its cycle skips it).
     mark_offset: Option<EnergyAccumulator<T>>,
+    /// The pending slot still holds the cycle that closed at the last boundary: its energies
+    /// join `closed_since_mark` and the slot is emptied when the phase turns to seeking a
+    /// minimum again (the first step that can write the pending part), so that the closing step
+    /// does not carry that work too.
+    settling: bool,
 }
 
 impl<T: Real> CycleTracker<T> {
@@ -171,12 +178,13 @@ impl<T: Real> CycleTracker<T> {
             candidate_time: T::ZERO,
             has_boundary: false,
             boundary_time: T::ZERO,
-            current: Partial::empty(),
-            pending: Partial::empty(),
+            parts: [Partial::empty(), Partial::empty()],
+            open: 0,
             completed: 0,
             last: None,
             closed_since_mark: EnergyAccumulator::new(),
             mark_offset: None,
+            settling: false,
         }
     }
 
@@ -191,10 +199,23 @@ impl<T: Real> CycleTracker<T> {
     /// cycles since then plus the open one, less what the open one held at the mark. Keeping the
     /// window this way costs nothing per step.
     pub fn window(&self) -> Energies<T> {
+        let (current, pending) = self.current_and_pending();
         let mut total = self.closed_since_mark;
-        total.merge(&self.current.total());
-        total.merge(&self.pending.total());
-        if let Some(offset) = &self.mark_offset {
+        let mut offset = self.mark_offset.as_ref();
+        // A cycle that closed on the last step and is not settled yet: what settling will do.
+        let empty = Partial::empty();
+        let pending = if self.settling {
+            total.merge(&pending.energies);
+            if let Some(o) = offset.take() {
+                total.merge_negated(o);
+            }
+            &empty
+        } else {
+            pending
+        };
+        total.merge(&current.total());
+        total.merge(&pending.total());
+        if let Some(offset) = offset {
             total.merge_negated(offset);
         }
         total.value()
@@ -202,9 +223,11 @@ impl<T: Real> CycleTracker<T> {
 
     /// Starts a new energy window at the current sample.
     pub fn mark_window(&mut self) {
+        self.settle();
         self.closed_since_mark = EnergyAccumulator::new();
-        let mut open = self.current.total();
-        open.merge(&self.pending.total());
+        let (current, pending) = self.current_and_pending();
+        let mut open = current.total();
+        open.merge(&pending.total());
         self.mark_offset = Some(open);
     }
 
@@ -228,26 +251,19 @@ impl<T: Real> CycleTracker<T> {
         stress: &StepExtremes<T>,
     ) -> bool {
         let half_h = T::from_f64(0.5) * dt_s;
-        match self.phase {
+        // Which part the step joins: the pending one while λ is above the candidate minimum.
+        let to_pending = match self.phase {
             Phase::SeekingMinimum => {
                 if stretch <= self.extreme {
                     // A new candidate minimum: everything up to it belongs to the current cycle.
                     self.extreme = stretch;
                     self.candidate_time = time;
-                    if !self.pending.is_empty() {
+                    if !self.parts[(self.open ^ 1) & 1].is_empty() {
                         self.absorb_pending();
                     }
-                    self.current.add(raw, half_h, &self.scales, stress, stretch);
                     false
                 } else {
-                    self.pending.add(raw, half_h, &self.scales, stress, stretch);
-                    if stretch > self.extreme + self.hysteresis {
-                        self.phase = Phase::SeekingMaximum;
-                        self.extreme = stretch;
-                        self.close()
-                    } else {
-                        false
-                    }
+                    true
                 }
             }
             Phase::SeekingMaximum => {
@@ -256,10 +272,29 @@ impl<T: Real> CycleTracker<T> {
                     self.phase = Phase::SeekingMinimum;
                     self.extreme = stretch;
                     self.candidate_time = time;
+                    self.settle();
                 }
-                self.current.add(raw, half_h, &self.scales, stress, stretch);
                 false
             }
+        };
+        let part = &mut self.parts[(self.open ^ to_pending as usize) & 1];
+        part.add(raw, half_h, &self.scales, stress, stretch);
+        if to_pending && stretch > self.extreme + self.hysteresis {
+            self.phase = Phase::SeekingMaximum;
+            self.extreme = stretch;
+            return self.close();
+        }
+        false
+    }
+
+    /// The current and the pending part.
+    #[inline(always)]
+    fn current_and_pending(&self) -> (&Partial<T>, &Partial<T>) {
+        let [a, b] = &self.parts;
+        if self.open == 0 {
+            (a, b)
+        } else {
+            (b, a)
         }
     }
 
@@ -267,8 +302,10 @@ impl<T: Real> CycleTracker<T> {
     #[cold]
     #[inline(never)]
     fn absorb_pending(&mut self) {
-        let pending = core::mem::replace(&mut self.pending, Partial::empty());
-        self.current.merge(&pending);
+        let [a, b] = &mut self.parts;
+        let (current, pending) = if self.open == 0 { (a, b) } else { (b, a) };
+        current.merge(pending);
+        *pending = Partial::empty();
     }
 
     /// Closes the cycle at the candidate minimum; `true` if it was a complete cycle (the
@@ -276,41 +313,54 @@ impl<T: Real> CycleTracker<T> {
     #[cold]
     #[inline(never)]
     fn close(&mut self) -> bool {
-        // Read the finished cycle in place, then move the pending part over it (copying the
-        // finished cycle out first would double the largest step's bookkeeping).
-        let finished_total = self.current.total();
-        let (worst, stretch_min, stretch_max) = (
-            self.current.worst,
-            self.current.stretch_min,
-            self.current.stretch_max,
-        );
-        self.current = self.pending;
-        self.pending = Partial::empty();
-        self.closed_since_mark.merge(&finished_total);
-        if let Some(offset) = self.mark_offset.take() {
-            self.closed_since_mark.merge_negated(&offset);
-        }
+        // The finished cycle is totalled and read in place; the pending part becomes the current
+        // one by the flip of `open`, and the finished one, now in the pending slot, is folded
+        // into the window and emptied at the next maximum (`settle`). Nothing is copied: copies
+        // were a third of the largest step's bookkeeping.
+        let finished = &mut self.parts[self.open & 1];
+        finished.close_block();
         let start = self.boundary_time;
         let had_boundary = self.has_boundary;
         self.has_boundary = true;
         self.boundary_time = self.candidate_time;
-        if !had_boundary {
-            return false;
+        if had_boundary {
+            let (worst, stretch_max) = (finished.worst, finished.stretch_max);
+            self.last = Some(CycleSummary {
+                start_s: start,
+                duration_s: self.candidate_time - start,
+                energies: finished.energies.value(),
+                min_stress_pa: worst.min_stress_pa,
+                stretch_min: finished.stretch_min,
+                stretch_max,
+                max_field_v_per_m: worst.field_v_per_m,
+                max_field_ratio: worst.field_ratio,
+                min_stability_margin: T::ONE - worst.instability,
+                max_stretch_ratio: stretch_max / self.rupture_stretch,
+            });
+            self.completed = self.completed.saturating_add(1);
         }
-        self.last = Some(CycleSummary {
-            start_s: start,
-            duration_s: self.candidate_time - start,
-            energies: finished_total.value(),
-            min_stress_pa: worst.min_stress_pa,
-            stretch_min,
-            stretch_max,
-            max_field_v_per_m: worst.field_v_per_m,
-            max_field_ratio: worst.field_ratio,
-            min_stability_margin: T::ONE - worst.instability,
-            max_stretch_ratio: stretch_max / self.rupture_stretch,
-        });
-        self.completed = self.completed.saturating_add(1);
-        true
+        self.open ^= 1;
+        self.settling = true;
+        had_boundary
+    }
+
+    /// The rest of a boundary, at the next maximum: the closed cycle's energies join the window
+    /// (less the mark's offset if the mark fell in that cycle), and its slot is emptied to be
+    /// the pending part. Nothing to do unless a cycle closed since.
+    #[cold]
+    #[inline(never)]
+    fn settle(&mut self) {
+        if !self.settling {
+            return;
+        }
+        self.settling = false;
+        let closed = &mut self.parts[(self.open ^ 1) & 1];
+        self.closed_since_mark.merge(&closed.energies);
+        if let Some(offset) = &self.mark_offset {
+            self.closed_since_mark.merge_negated(offset);
+        }
+        self.mark_offset = None;
+        *closed = Partial::empty();
     }
 
     /// Number of cycles completed since the start.

@@ -179,20 +179,14 @@ impl<T: Real> EnergyAccumulator<T> {
     /// Subtracts another accumulator.
     #[inline]
     pub fn merge_negated(&mut self, o: &Self) {
-        let mut neg = *o;
-        for c in [
-            &mut neg.e_in,
-            &mut neg.e_out,
-            &mut neg.e_c,
-            &mut neg.d_diode,
-            &mut neg.d_rs,
-            &mut neg.d_ri,
-            &mut neg.d_viscous,
-            &mut neg.w_mech,
-        ] {
-            c.negate();
-        }
-        self.merge(&neg);
+        self.e_in.merge_negated(&o.e_in);
+        self.e_out.merge_negated(&o.e_out);
+        self.e_c.merge_negated(&o.e_c);
+        self.d_diode.merge_negated(&o.d_diode);
+        self.d_rs.merge_negated(&o.d_rs);
+        self.d_ri.merge_negated(&o.d_ri);
+        self.d_viscous.merge_negated(&o.d_viscous);
+        self.w_mech.merge_negated(&o.w_mech);
     }
 
     /// The totals.

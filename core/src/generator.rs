@@ -91,8 +91,6 @@ struct Derived<T, const N: usize> {
     inv_capacitance_scale: T,
     inv_h0: T,
     inv_h0_sq: T,
-    /// H0/L0², 1/m: ε = this/(shape · 1/C).
-    h0_over_area: T,
     volume: T,
     /// 1/V0, 1/m³.
     inv_volume: T,
@@ -370,7 +368,6 @@ impl<T: Real, const N: usize> Derived<T, N> {
                     * params.permittivity.scale()),
             inv_h0: T::ONE / g.thickness_m,
             inv_h0_sq: T::ONE / (g.thickness_m * g.thickness_m),
-            h0_over_area: g.thickness_m / (g.side_m * g.side_m),
             volume: g.volume_m3(),
             inv_volume: T::ONE / g.volume_m3(),
             inv_rs: T::ONE / c.rs_ohm,

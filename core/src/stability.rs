@@ -92,6 +92,24 @@ pub fn electrical_tangent<T: Real>(
     }
 }
 
+/// [`electrical_tangent`] from the charge instead of the permittivity, Pa: with C = ε L0²/H0 ·
+/// λ⁴ and Q = C φC (docs/model.md §3), 3ε φC²/H0² λ² = 3 Q φC/(V0 λ²), V0 = L0² H0 (equal in
+/// exact arithmetic; no ε, no division). `charge_times_phi_c_per_v0` = Q φC/V0 in J/m³, the
+/// quantity the electric stress is made of ([`Loading::electric_stress_from_charge`]).
+#[inline]
+pub fn electrical_tangent_from_charge<T: Real>(
+    loading: Loading,
+    charge_times_phi_c_per_v0: T,
+    kin: &Kinematics<T>,
+) -> T {
+    match loading {
+        Loading::Equibiaxial => {
+            T::from_f64(3.0) * charge_times_phi_c_per_v0 * kin.inv_stretch * kin.inv_stretch
+        }
+        Loading::Uniaxial => T::ZERO,
+    }
+}
+
 /// 1 − k_el/k_mech, dimensionless (k_mech > 0).
 #[inline]
 pub fn stability_margin<T: Real>(mechanical: T, electrical: T) -> T {
@@ -160,6 +178,27 @@ mod tests {
         assert!(
             (root - peak).abs() < 1e-6,
             "margin root {root}, stress peak {peak}"
+        );
+    }
+
+    /// The charge form of k_el is the permittivity form: at λ = 2.7, φC = 1.8 kV on a
+    /// 0.1 m × 0.1 m × 1 mm film, Q = C φC with C = ε L0²/H0 λ⁴.
+    #[test]
+    fn electrical_tangent_from_the_charge_is_the_permittivity_form() {
+        let (side, l, phi): (f64, f64, f64) = (0.1, 2.7, 1.8e3);
+        let k = Loading::Equibiaxial.kinematics(l);
+        let charge = EPS * side * side / H0 * l.powi(4) * phi;
+        let q_phi = charge * phi / (side * side * H0);
+        let from_charge = electrical_tangent_from_charge(Loading::Equibiaxial, q_phi, &k);
+        let from_eps = electrical_tangent(Loading::Equibiaxial, EPS, phi, 1.0 / (H0 * H0), &k);
+        assert!(
+            (from_charge / from_eps - 1.0).abs() < 1e-14,
+            "{from_charge} vs {from_eps}"
+        );
+        let u = Loading::Uniaxial.kinematics(l);
+        assert_eq!(
+            electrical_tangent_from_charge(Loading::Uniaxial, q_phi, &u),
+            0.0
         );
     }
 

@@ -74,6 +74,12 @@ impl<T: Real> Partial<T> {
         self.block = Energies::default();
         self.block_len = 0;
     }
+    /// Folds the open block into the compensated sums, unscaled by its length as
+    /// [`Partial::total`] folds it (the sums are then that total; the part is left for emptying).
+    #[inline(always)]
+    pub(super) fn close_block(&mut self) {
+        self.energies.add(&self.block_scales.apply(&self.block));
+    }
     /// The compensated total, the open block included.
     pub(super) fn total(&self) -> EnergyAccumulator<T> {
         let mut e = self.energies;

@@ -92,8 +92,8 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// Stage 4's failure work at the step's end: |E|/E_B with 1/E_B carried by
     /// [`Generator::breakdown_update`], k_el/k_mech of [`crate::stability`], the flags
     /// BREAKDOWN, UNSTABLE and RUPTURE (TENSION_LOST is WRINKLING, set with the stresses), and
-    /// the values the cycle's extremes take. `field` is the true field (V/m), `s1`, `s2` the
-    /// stresses (Pa).
+    /// the values the cycle's extremes take. `q_phi` is Q φC/V0 (J/m³), `field` the true field
+    /// (V/m), `min_stress` min(S1, S2) (Pa).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(super) fn failure_step(
@@ -102,14 +102,13 @@ impl<T: Real, const N: usize> Generator<T, N> {
         kin1: &Kinematics<T>,
         lv1: &[T; N],
         inv_lv1: &[T; N],
-        inv_cap: T,
-        phi_c: T,
+        q_phi: T,
         field: T,
         min_stress: T,
     ) -> (StepExtremes<T>, Flags) {
         let field = field.abs();
         let field_ratio = field * self.breakdown_update(kin0, kin1);
-        let instability = self.instability_at(kin1, lv1, inv_lv1, inv_cap, phi_c);
+        let instability = self.instability_at(kin1, lv1, inv_lv1, q_phi);
         self.instability = instability;
         let flags = self.failure_flags(kin1.stretch, field_ratio, instability);
         let extremes = StepExtremes {
@@ -146,26 +145,24 @@ impl<T: Real, const N: usize> Generator<T, N> {
         self.inv_strength = T::ONE / self.limits.breakdown.at(stretch);
     }
 
-    /// k_el/k_mech ([`crate::stability`]) at 1/C (1/F), φC (V) and λv given with 1/λv: 1 at
-    /// the onset of pull-in. The permittivity follows from the capacitance the step already has,
-    /// ε = (H0/L0²)/(shape · 1/C) in F/m (C = ε L0² shape/H0, docs/model.md §3), instead of a
-    /// second evaluation of ε_r(I1).
+    /// k_el/k_mech ([`crate::stability`]) at Q φC/V0 = `q_phi` (J/m³) and λv given with 1/λv: 1
+    /// at the onset of pull-in. k_el comes from the charge the step already has
+    /// ([`stability::electrical_tangent_from_charge`]: 3 Q φC/(V0 λ²)), which needs neither
+    /// ε_r(I1) nor a division.
     #[inline(always)]
     pub(super) fn instability_at(
         &self,
         kin: &Kinematics<T>,
         lv: &[T; N],
         inv_lv: &[T; N],
-        inv_cap: T,
-        phi_c: T,
+        q_phi: T,
     ) -> T {
         let d = &self.derived;
         let loading = self.params.loading;
         let mu = self.params.material.shear_modulus_pa;
         let k_mech =
             stability::mechanical_tangent_given_inverse(loading, mu, &d.beta_mu, kin, lv, inv_lv);
-        let eps = d.h0_over_area / (inv_cap * kin.shape);
-        let k_el = stability::electrical_tangent(loading, eps, phi_c, d.inv_h0_sq, kin);
+        let k_el = stability::electrical_tangent_from_charge(loading, q_phi, kin);
         k_el / k_mech
     }
 

@@ -114,18 +114,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         // 3. Node, and the charge from the BDF2 relation.
         let node = self.node_update(&update, inv_cap, a, &mut flags);
         // 4. Stresses, energies, cycles; the state moves to t1.
-        let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, node.charge, node.phi_c);
+        let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
+        let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
-        let (extremes, failures) = self.failure_step(
-            &kin0,
-            &kin1,
-            &lv1,
-            &inv_lv1,
-            inv_cap,
-            node.phi_c,
-            field,
-            s1.min(s2),
-        );
+        let (extremes, failures) =
+            self.failure_step(&kin0, &kin1, &lv1, &inv_lv1, q_phi, field, s1.min(s2));
         flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
         flags |= output_flags(&self.params.options, &node, field, s1, s2) | failures;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
@@ -233,15 +226,16 @@ impl<T: Real, const N: usize> Generator<T, N> {
         }
     }
 
-    /// S1 and S2 in Pa at the given state (docs/model.md §5), the electric part from the
-    /// charge Q (C) and φC (V): −Q φC/(V0 λ) ([`crate::Loading::electric_stress_from_charge`]).
+    /// S1 and S2 in Pa at the given state (docs/model.md §5), the electric part from
+    /// `q_phi` = Q φC/V0 (J/m³): −Q φC/(V0 λ) ([`crate::Loading::electric_stress_from_charge`]);
+    /// φC (V) for the consistent form's electrostriction term.
     #[inline(always)]
     fn stresses(
         &self,
         kin: &Kinematics<T>,
         lv: &[T; N],
         inv_lv: &[T; N],
-        charge: T,
+        q_phi: T,
         phi_c: T,
     ) -> (T, T) {
         let loading = self.params.loading;
@@ -250,7 +244,6 @@ impl<T: Real, const N: usize> Generator<T, N> {
         for ((&bm, &l), &inv) in d.beta_mu.iter().zip(lv.iter()).zip(inv_lv.iter()) {
             s1 += loading.branch_stress_given_inverse(bm, kin, l, inv);
         }
-        let q_phi = charge * phi_c * d.inv_volume;
         s1 += loading.electric_stress_from_charge(q_phi, kin);
         if self.params.options.stress_form == StressForm::Consistent {
             s1 += self.electrostriction_stress(kin, phi_c);
@@ -329,10 +322,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         });
         let (lv, inv_lv) = (self.viscous_stretch, self.inv_viscous_stretch);
         self.viscous_force = self.forces(&kin, &lv, &inv_lv);
-        let (s1, s2) = self.stresses(&kin, &lv, &inv_lv, node.charge, node.phi_c);
+        let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
+        let (s1, s2) = self.stresses(&kin, &lv, &inv_lv, q_phi, node.phi_c);
         self.powers = powers_of(&node, battery, self.params.circuit.rs_ohm);
         let field = self.field(&node, &kin);
-        self.instability = self.instability_at(&kin, &lv, &inv_lv, inv_cap, node.phi_c);
+        self.instability = self.instability_at(&kin, &lv, &inv_lv, q_phi);
         let ratio = field.abs() * self.inv_strength;
         let failures = self.failure_flags(kin.stretch, ratio, self.instability);
         self.latest = Latest {
