@@ -164,7 +164,9 @@ impl<T: Real> EnergyAccumulator<T> {
     }
 
     /// Adds another accumulator.
-    #[inline]
+    // Out of line: only boundaries and windows merge, and one copy of 16 compensated adds is
+    // enough flash.
+    #[inline(never)]
     pub fn merge(&mut self, o: &Self) {
         self.e_in.merge(&o.e_in);
         self.e_out.merge(&o.e_out);
@@ -177,7 +179,7 @@ impl<T: Real> EnergyAccumulator<T> {
     }
 
     /// Subtracts another accumulator.
-    #[inline]
+    #[inline(never)]
     pub fn merge_negated(&mut self, o: &Self) {
         self.e_in.merge_negated(&o.e_in);
         self.e_out.merge_negated(&o.e_out);

@@ -81,6 +81,7 @@ impl<T: Real> Partial<T> {
         self.energies.add(&self.block_scales.apply(&self.block));
     }
     /// The compensated total, the open block included.
+    #[inline(never)]
     pub(super) fn total(&self) -> EnergyAccumulator<T> {
         let mut e = self.energies;
         e.add(&self.block_scales.apply(&self.block));
