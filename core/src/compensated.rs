@@ -40,18 +40,12 @@ impl<T: Real> Compensated<T> {
         self.sum = t;
     }
 
-    /// Adds another compensated sum, its low part included.
+    /// Adds `sign` (±1) times `other`, its low part too: `other`'s sum, then its correction
+    /// subtracted, each multiplied by `sign` (products with ±1 are exact).
     #[inline]
-    pub fn merge(&mut self, other: &Self) {
-        self.add(other.sum);
-        self.add(-other.correction);
-    }
-
-    /// Adds −`other`, the same operations as merging its negated copy (negation is exact).
-    #[inline]
-    pub fn merge_negated(&mut self, other: &Self) {
-        self.add(-other.sum);
-        self.add(other.correction);
+    pub fn merge_signed(&mut self, other: &Self, sign: T) {
+        self.add(sign * other.sum);
+        self.add(-(sign * other.correction));
     }
 
     /// Flips the sign of the sum.

@@ -164,31 +164,30 @@ impl<T: Real> EnergyAccumulator<T> {
     }
 
     /// Adds another accumulator.
-    // Out of line: only boundaries and windows merge, and one copy of 16 compensated adds is
-    // enough flash.
-    #[inline(never)]
+    #[inline]
     pub fn merge(&mut self, o: &Self) {
-        self.e_in.merge(&o.e_in);
-        self.e_out.merge(&o.e_out);
-        self.e_c.merge(&o.e_c);
-        self.d_diode.merge(&o.d_diode);
-        self.d_rs.merge(&o.d_rs);
-        self.d_ri.merge(&o.d_ri);
-        self.d_viscous.merge(&o.d_viscous);
-        self.w_mech.merge(&o.w_mech);
+        self.merge_signed(o, T::ONE);
     }
 
     /// Subtracts another accumulator.
-    #[inline(never)]
+    #[inline]
     pub fn merge_negated(&mut self, o: &Self) {
-        self.e_in.merge_negated(&o.e_in);
-        self.e_out.merge_negated(&o.e_out);
-        self.e_c.merge_negated(&o.e_c);
-        self.d_diode.merge_negated(&o.d_diode);
-        self.d_rs.merge_negated(&o.d_rs);
-        self.d_ri.merge_negated(&o.d_ri);
-        self.d_viscous.merge_negated(&o.d_viscous);
-        self.w_mech.merge_negated(&o.w_mech);
+        self.merge_signed(o, -T::ONE);
+    }
+
+    /// Adds `sign` (±1) times another accumulator: the same operations as merging it or its
+    /// negated copy (a product with ±1 is exact). Out of line: only boundaries and windows
+    /// merge, and one copy of these 16 compensated adds is enough flash.
+    #[inline(never)]
+    fn merge_signed(&mut self, o: &Self, sign: T) {
+        self.e_in.merge_signed(&o.e_in, sign);
+        self.e_out.merge_signed(&o.e_out, sign);
+        self.e_c.merge_signed(&o.e_c, sign);
+        self.d_diode.merge_signed(&o.d_diode, sign);
+        self.d_rs.merge_signed(&o.d_rs, sign);
+        self.d_ri.merge_signed(&o.d_ri, sign);
+        self.d_viscous.merge_signed(&o.d_viscous, sign);
+        self.w_mech.merge_signed(&o.w_mech, sign);
     }
 
     /// The totals.

@@ -26,7 +26,8 @@ fn f32_sum_of_many_small_terms_keeps_its_digits() {
     );
 }
 
-/// merge adds the low part too; negate flips it: (a + b) − b = a to the last bit.
+/// merge_signed adds the low part too; negate flips it: (a + b) − b = a to the last bit, and
+/// merging −1 times b is merging its negated copy.
 #[test]
 fn merge_and_negate_are_exact_inverses_on_representable_sums() {
     let mut a = Compensated::<f64>::from_value(1.0);
@@ -34,10 +35,13 @@ fn merge_and_negate_are_exact_inverses_on_representable_sums() {
     let mut b = Compensated::<f64>::new();
     b.add(3.0);
     let mut total = a;
-    total.merge(&b);
+    total.merge_signed(&b, 1.0);
     let mut minus_b = b;
     minus_b.negate();
-    total.merge(&minus_b);
+    let mut via_sign = total;
+    total.merge_signed(&minus_b, 1.0);
+    via_sign.merge_signed(&b, -1.0);
     assert_eq!(total.value(), a.value());
+    assert_eq!(via_sign, total);
     assert_eq!(minus_b.value(), -3.0);
 }
