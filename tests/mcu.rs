@@ -27,27 +27,26 @@ use std::sync::OnceLock;
 use deg_core::{Energies, Flags, Generator, InitialState, PaperDrive, Params, HASH_SEED};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
-/// measured with rustc 1.95.0 and QEMU 10.0.2 with the failure margins in the step
-/// (docs/model.md §13; `budget` image: HYP 569.8 / 1482, VC 683.9 / 1611, VE 751.1 / 1659;
-/// without them HYP 470.5 / 1372, VC 569.8 / 1468, VE 636.8 / 1516, see BENCHMARKS.md) plus
-/// 5 %, rounded up. On the division-free step they measure HYP 583.0 / 1375, VC 686.6 / 1488,
-/// VE 751.7 / 1534, inside them. They guard against regressions; lower them when the core gets
+/// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins and the
+/// cycle boundary without copies (`budget` image: HYP 580.0 / 1250, VC 692.9 / 1366, VE
+/// 757.9 / 1267; BENCHMARKS.md has the figures before) plus 3 % on the average and 5 % on the
+/// largest step, rounded up. They guard against regressions; lower them when the core gets
 /// faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 599, 1557), ("VC", 719, 1692), ("VE", 789, 1742)];
+    [("HYP", 598, 1313), ("VC", 714, 1435), ("VE", 781, 1331)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
 const TARGETS: [(&str, u32); 3] = [("HYP", 330), ("VC", 420), ("VE", 450)];
 
-/// Stack one step may use, bytes (measured: 412 B HYP, 428 B VC and VE).
+/// Stack one step may use, bytes (measured: 304 B HYP, 328 B VC and VE).
 const STACK_BUDGET: usize = 512;
 
-/// Flash the model may take in the image, bytes: the measured 21 640 B of the division-free
-/// step with the failure margins (20 336 B on the step before it, 15 488 B without the
-/// margins) plus 5 %. The target of 16 KiB ([`FLASH_TARGET`]) is not met with them: printed,
-/// not asserted (BENCHMARKS.md says where the bytes go).
-const FLASH_BUDGET: usize = 22_722;
+/// Flash the model may take in the image, bytes: the measured 18 304 B of the step with the
+/// failure margins, its accumulator merges out of line (21 640 B before them) plus 5 %. The
+/// target of 16 KiB ([`FLASH_TARGET`]) is not met: printed, not asserted (BENCHMARKS.md says
+/// where the bytes go).
+const FLASH_BUDGET: usize = 19_220;
 
 /// The flash target for the model, bytes.
 const FLASH_TARGET: usize = 16 * 1024;
