@@ -40,12 +40,12 @@
 //! A VE step divides five times (1/λ, the viscous update and 1/λv1, 1/D, 1/b), against seven.
 
 mod accounting;
+mod derived;
 mod failure;
 mod node;
 mod readout;
 mod stages;
 
-use crate::circuit::DiodeLaw;
 use crate::compensated::Compensated;
 use crate::cycle::{CycleHistory, CycleTracker};
 use crate::error::ParamError;
@@ -53,9 +53,9 @@ use crate::flags::Flags;
 use crate::loading::Kinematics;
 use crate::output::{StepInput, StepOutput};
 use crate::params::Params;
-use crate::permittivity::VACUUM_PERMITTIVITY;
 use crate::real::Real;
 use crate::registry::ParamField;
+use derived::Derived;
 
 /// The state a model starts from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -81,35 +81,6 @@ impl<T: Real, const N: usize> InitialState<T, N> {
             battery_v: T::ZERO,
         }
     }
-}
-
-/// Constants derived once from the parameters.
-#[derive(Clone, Copy, Debug)]
-struct Derived<T, const N: usize> {
-    /// H0/(ε0 L0² · scale), 1/F, with `scale` the numerator of ε_r
-    /// ([`crate::Permittivity::scale`]): 1/C = this · (scale/ε_r) · 1/shape.
-    inv_capacitance_scale: T,
-    inv_h0: T,
-    inv_h0_sq: T,
-    volume: T,
-    /// 1/V0, 1/m³.
-    inv_volume: T,
-    inv_rs: T,
-    inv_ri: T,
-    inv_rext: T,
-    /// Rs/Ri.
-    rs_over_ri: T,
-    /// n vT, V.
-    n_vt: T,
-    /// 1/(n vT), 1/V.
-    inv_n_vt: T,
-    /// Is added to K for the Shockley law's −1 term, A.
-    reverse_offset: T,
-    beta_mu: [T; N],
-    /// βμΓ̇, 1/s.
-    viscous_rate: [T; N],
-    /// k of λ̇v = k λv² F ([`crate::Loading::flow_per_force`]), 1/(s·Pa).
-    flow_per_force: [T; N],
 }
 
 /// Powers at a time node, W (p_c is the power absorbed by the membrane, φC dQ/dt).
@@ -338,52 +309,6 @@ impl<T: Real, const N: usize> Generator<T, N> {
         I: IntoIterator<Item = StepInput<T>>,
     {
         self.run(inputs, |g, flags| history.record(flags, g.cycles()));
-    }
-}
-
-impl<T: Real, const N: usize> Derived<T, N> {
-    fn of(params: &Params<T, N>) -> Self {
-        let g = &params.geometry;
-        let c = &params.circuit;
-        let mu = params.material.shear_modulus_pa;
-        let mut beta_mu = [T::ZERO; N];
-        let mut viscous_rate = [T::ZERO; N];
-        let mut flow_per_force = [T::ZERO; N];
-        for (((bm, rate), k), b) in beta_mu
-            .iter_mut()
-            .zip(viscous_rate.iter_mut())
-            .zip(flow_per_force.iter_mut())
-            .zip(params.material.branches.iter())
-        {
-            *bm = b.beta * mu;
-            *rate = b.beta * mu * b.gamma_dot_per_pa_s;
-            *k = params.loading.flow_per_force(b.gamma_dot_per_pa_s);
-        }
-        let inv_ri = T::ONE / c.ri_ohm;
-        Derived {
-            inv_capacitance_scale: g.thickness_m
-                / (T::from_f64(VACUUM_PERMITTIVITY)
-                    * g.side_m
-                    * g.side_m
-                    * params.permittivity.scale()),
-            inv_h0: T::ONE / g.thickness_m,
-            inv_h0_sq: T::ONE / (g.thickness_m * g.thickness_m),
-            volume: g.volume_m3(),
-            inv_volume: T::ONE / g.volume_m3(),
-            inv_rs: T::ONE / c.rs_ohm,
-            inv_ri,
-            inv_rext: T::ONE / c.rext_ohm,
-            rs_over_ri: c.rs_ohm * inv_ri,
-            n_vt: c.diode.ideality * c.diode.thermal_voltage_v,
-            inv_n_vt: T::ONE / (c.diode.ideality * c.diode.thermal_voltage_v),
-            reverse_offset: match c.diode.law {
-                DiodeLaw::Shockley => c.diode.saturation_current_a,
-                DiodeLaw::NoReverse => T::ZERO,
-            },
-            beta_mu,
-            viscous_rate,
-            flow_per_force,
-        }
     }
 }
 
