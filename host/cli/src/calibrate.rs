@@ -1,9 +1,9 @@
 //! `deg calibrate`: the subcommands and their outputs (the fits are
 //! [`deg_studies::calibrate`]).
 
-use deg_sim::atomic_write::check_not_input;
+use deg_sim::output::{self, check_not_input};
 use deg_sim::HostError;
-use deg_studies::calibrate::report::{self, Staged};
+use deg_studies::calibrate::report;
 use deg_studies::calibrate::{data, mechanical, permittivity, plot, synth};
 use std::path::PathBuf;
 
@@ -107,14 +107,12 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
             check_not_input(out.as_deref(), &[data.as_path()])?;
             let d = data::read_tensile(data)?;
             let fit = mechanical::fit(&d, *branches).map_err(|e| of_data(e, data))?;
-            let mut staged = Staged::default();
             if let Some(p) = out {
-                staged.bytes(p, report::mechanical_toml(&fit, &d).as_bytes())?;
+                write_text(p, report::mechanical_toml(&fit, &d).as_bytes())?;
             }
             if let Some(p) = plot {
-                plot::stage_plots(&mut staged, p, &plot::mechanical_figure(&fit, &d))?;
+                plot::write_plots(p, &plot::mechanical_figure(&fit, &d))?;
             }
-            staged.commit()?;
             Ok(match format {
                 Format::Table => report::mechanical_table(&fit, &d),
                 Format::Json => report::mechanical_json(&fit) + "\n",
@@ -135,33 +133,34 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
             check_not_input(out.as_deref(), &[data.as_path()])?;
             let d = data::read_permittivity(data)?;
             let fit = permittivity::fit(&d, *a).map_err(|e| of_data(e, data))?;
-            let mut staged = Staged::default();
             if let Some(p) = out {
-                staged.bytes(p, report::permittivity_toml(&fit, &d).as_bytes())?;
+                write_text(p, report::permittivity_toml(&fit, &d).as_bytes())?;
             }
             if let Some(p) = plot {
-                plot::stage_plots(&mut staged, p, &plot::permittivity_figure(&fit, &d))?;
+                plot::write_plots(p, &plot::permittivity_figure(&fit, &d))?;
             }
-            staged.commit()?;
             Ok(match format {
                 Format::Table => report::permittivity_table(&fit, &d),
                 Format::Json => report::permittivity_json(&fit) + "\n",
             })
         }
         CalibrateCommand::Synth { out_dir } => {
-            let mut staged = Staged::default();
             let t = out_dir.join("tensile.csv");
             let p = out_dir.join("permittivity.csv");
-            staged.bytes(
+            write_text(
                 &t,
                 synth::tensile_csv(&synth::tensile_samples(1.0)).as_bytes(),
             )?;
-            staged.bytes(
+            write_text(
                 &p,
                 synth::permittivity_csv(&synth::permittivity_samples(1.0)).as_bytes(),
             )?;
-            staged.commit()?;
             Ok(format!("wrote {} and {}\n", t.display(), p.display()))
         }
     }
+}
+
+/// Writes `text` to `path` (committed with the command's other outputs).
+fn write_text(path: &std::path::Path, text: &[u8]) -> Result<(), HostError> {
+    output::write_file(path, |w| w.write_all(text))
 }

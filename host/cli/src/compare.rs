@@ -176,7 +176,7 @@ fn check_args(a: &CompareArgs) -> Result<(), HostError> {
     super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
     let mut inputs = a.scenario.inputs();
     inputs.extend(a.trace.as_deref());
-    deg_sim::atomic_write::check_not_input(a.out.as_deref(), &inputs)
+    deg_sim::output::check_not_input(a.out.as_deref(), &inputs)
 }
 
 /// The windows compared: the cosine's energy window, or a trace's detected cycles.

@@ -84,7 +84,7 @@ pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
     let window = case.window()?;
     let steps = case.steps()?;
     super::run::check_outputs(a.out.as_deref(), None)?;
-    deg_sim::atomic_write::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
+    deg_sim::output::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
     let sc = &case.scenario;
     let outcome = case.run_window(&Progress::stderr())?;
     print_warnings(&case, &outcome);

@@ -114,7 +114,7 @@ pub fn execute(a: &EnvelopeArgs) -> Result<(), HostError> {
             dir.display()
         )));
     }
-    deg_sim::atomic_write::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
+    deg_sim::output::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
     let sc = &case.scenario;
     let region = EnvelopeRegion::new(&sc.spec, a.intervals)?;
     let outcome = case.run_window(&Progress::stderr())?;

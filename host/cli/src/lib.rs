@@ -1,7 +1,9 @@
 //! The `deg` command line: `run`, `cycle`, `replay`, `compare`, `presets`, `calibrate`.
 //!
 //! Exit status: 0 success; 2 usage errors (bad flags or values, clap's own errors included);
-//! 1 failures at run time (bad file content, solver failure, `compare --max-rel-err` exceeded).
+//! 1 failures at run time (bad file content, solver failure, `compare --max-rel-err` exceeded,
+//! an output that cannot be written); 130 after SIGINT and 143 after SIGTERM (no output
+//! written, temporary files removed).
 
 // The flags' doc comments are clap's help text, which writes units as "[Pa]", "[s]": plain
 // text for the terminal, not intra-doc links.
@@ -25,8 +27,8 @@ pub mod trace;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use deg_scenario::case::Case;
-use deg_sim::atomic_write;
 use deg_sim::error::{HostError, OutputError};
+use deg_sim::output;
 use deg_sim::simulation::Outcome;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -59,7 +61,7 @@ const EXAMPLES: &str = "Examples:
   deg compare --window-start 10 --max-rel-err 1e-3
   deg presets
 
-Exit status: 0 success, 2 usage error, 1 failure at run time.
+Exit status: 0 success, 2 usage error, 1 failure at run time, 130/143 after SIGINT/SIGTERM.
 Documentation: docs/cli.md";
 
 /// The `deg` command.
@@ -129,11 +131,18 @@ pub enum Format {
 }
 
 /// Parses the command line, runs it and returns the exit status (clap exits by itself,
-/// with status 2, on a usage error it detects, and 0 for --help and --version).
+/// with status 2, on a usage error it detects, and 0 for --help and --version). The command's
+/// outputs are one transaction: they all appear when it succeeds, none when it fails or is
+/// interrupted (SIGINT exits with 130, SIGTERM with 143).
 pub fn main() -> i32 {
     let cli = Cli::parse();
     QUIET.store(cli.quiet, Ordering::Relaxed);
-    match execute(&cli.command) {
+    if let Err(e) = output::remove_temporaries_on_signal() {
+        note(&format!(
+            "warning: SIGINT/SIGTERM would leave temporary files: {e}"
+        ));
+    }
+    match output::transaction(|| execute(&cli.command)) {
         Ok(()) => 0,
         Err(e) => {
             eprintln!("deg: {e}");
@@ -179,14 +188,14 @@ pub fn print_warnings(case: &Case, outcome: &Outcome) {
     }
 }
 
-/// Writes a report to `out` (atomically) or stdout, without trailing blanks on its lines.
+/// Writes a report to `out` (`-` or `None`: stdout), without trailing blanks on its lines.
 pub fn emit(out: Option<&Path>, text: &str) -> Result<(), HostError> {
     let mut clean = String::with_capacity(text.len());
     for line in text.lines() {
         clean.push_str(line.trim_end());
         clean.push('\n');
     }
-    atomic_write::write_output(out, |w| w.write_all(clean.as_bytes()))
+    output::write_output(out, |w| w.write_all(clean.as_bytes()))
 }
 
 /// Formats a JSON value with a trailing newline.

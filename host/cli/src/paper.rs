@@ -2,8 +2,8 @@
 
 use super::{emit, json_text, note};
 use clap::{Args, ValueEnum};
-use deg_sim::atomic_write;
 use deg_sim::error::HostError;
+use deg_sim::output;
 use deg_sim::progress::Progress;
 use deg_studies::paper::{self, rows, Options};
 use std::fmt::Write as _;
@@ -97,7 +97,7 @@ pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
             ("comparison.csv", rows::csv(&r.rows)),
         ] {
             let path = dir.join(name);
-            atomic_write::write_file(&path, |w| w.write_all(text.as_bytes()))?;
+            output::write_file(&path, |w| w.write_all(text.as_bytes()))?;
         }
         note(&format!(
             "wrote comparison.{{txt,json,csv}} and {} figure and data files to {}",

@@ -87,7 +87,7 @@ pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
     super::run::check_outputs(a.out.as_deref(), a.plot.as_deref())?;
     let mut inputs = a.scenario.inputs();
     inputs.push(&a.trace);
-    deg_sim::atomic_write::check_not_input(a.out.as_deref(), &inputs)?;
+    deg_sim::output::check_not_input(a.out.as_deref(), &inputs)?;
     let sc = &case.scenario;
     let progress = Progress::stderr();
     let mut grids = Vec::new();

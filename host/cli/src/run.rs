@@ -5,8 +5,8 @@ use super::print_warnings;
 use clap::{Args, ValueEnum};
 use deg_plot::plot::{self, Figures, Series};
 use deg_scenario::case::Case;
-use deg_sim::atomic_write;
 use deg_sim::error::HostError;
+use deg_sim::output;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
 use deg_sim::report::short;
@@ -94,7 +94,7 @@ pub fn series_grid(series: &SeriesArgs, dt: f64, steps: u64) -> Result<Grid, Hos
 /// while the other fails.
 pub fn check_outputs(out: Option<&Path>, plot: Option<&Path>) -> Result<(), HostError> {
     if let Some(p) = out {
-        atomic_write::check_writable(p)?;
+        output::check_writable(p)?;
     }
     if let Some(p) = plot {
         plot::check_target(p)?;
@@ -151,7 +151,7 @@ pub fn write_series(
     samples: &[Sample],
     branches: usize,
 ) -> Result<(), HostError> {
-    atomic_write::write_output(out, |w| timeseries::write_csv(w, samples, branches))
+    output::write_output(out, |w| timeseries::write_csv(w, samples, branches))
 }
 
 /// Runs `deg run`.
@@ -159,7 +159,7 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
     let case = Case::cosine(&a.scenario.settings()?)?;
     let steps = case.steps()?;
     check_outputs(a.out.as_deref(), a.plot.as_deref())?;
-    atomic_write::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
+    output::check_not_input(a.out.as_deref(), &a.scenario.inputs())?;
     let dt = case.dt_s();
     let mut grids = vec![series_grid(&a.series, dt, steps)?];
     let loops = loop_range(&case, steps);

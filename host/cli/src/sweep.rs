@@ -113,7 +113,7 @@ pub struct MergeArgs {
 fn merge(m: &MergeArgs) -> Result<(), HostError> {
     super::run::check_outputs(m.out.as_deref(), None)?;
     let inputs: Vec<&std::path::Path> = m.parts.iter().map(|p| p.as_path()).collect();
-    deg_sim::atomic_write::check_not_input(m.out.as_deref(), &inputs)?;
+    deg_sim::output::check_not_input(m.out.as_deref(), &inputs)?;
     let mut parts = Vec::with_capacity(m.parts.len());
     for p in &m.parts {
         let text = std::fs::read_to_string(p)

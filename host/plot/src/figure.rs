@@ -4,11 +4,9 @@
 //!
 //! A logarithmic axis is drawn as a linear axis in log10 of the value, with its ticks at the
 //! decades (labelled with the value itself) and light grid lines at 2…9 × each decade; every
-//! figure therefore has the same coordinate type. Files are written through
-//! [`deg_sim::atomic_write`], so a failed figure leaves no partial file.
+//! figure therefore has the same coordinate type. Files are written by [`crate::files`].
 
-use deg_sim::atomic_write;
-use deg_sim::error::{DrawError, HostError, OutputError};
+use deg_sim::error::{DrawError, HostError};
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -29,34 +27,10 @@ pub trait Paint {
 
 /// Writes `figure` as `dir/name.svg` and `dir/name.png` (`dir` must exist); returns both paths.
 pub fn write<P: Paint>(dir: &Path, name: &str, figure: &P) -> Result<Vec<PathBuf>, HostError> {
-    let svg_path = dir.join(format!("{name}.svg"));
-    let png_path = dir.join(format!("{name}.png"));
-    let fail = |reason: DrawError| OutputError::Draw {
-        name: name.to_string(),
-        reason,
-    };
-    let size = figure.size();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        root.fill(&WHITE)
-            .map_err(|e| fail(DrawError::from_backend(e)))?;
-        figure.paint(&root).map_err(fail)?;
-        root.present()
-            .map_err(|e| fail(DrawError::from_backend(e)))?;
-    }
-    atomic_write::write_file(&svg_path, |w| w.write_all(svg.as_bytes()))?;
-    let staging = atomic_write::staging(&png_path, ".png")?;
-    {
-        let root = BitMapBackend::new(staging.path(), size).into_drawing_area();
-        root.fill(&WHITE)
-            .map_err(|e| fail(DrawError::from_backend(e)))?;
-        figure.paint(&root).map_err(fail)?;
-        root.present()
-            .map_err(|e| fail(DrawError::from_backend(e)))?;
-    }
-    atomic_write::persist(staging, &png_path)?;
-    Ok(vec![svg_path, png_path])
+    let svg = dir.join(format!("{name}.svg"));
+    let png = dir.join(format!("{name}.png"));
+    crate::files::write_svg_png(&svg, &png, figure)?;
+    Ok(vec![svg, png])
 }
 
 /// One axis: its label (with the unit), its range in data units and whether it is logarithmic.

@@ -2,9 +2,9 @@
 //!
 //! The general chart ([`figure`]: line charts in panels, axes, ticks, strokes), heat maps with
 //! contour lines ([`heatmap`]) and the figures of a run ([`plot`]: the time series and the
-//! loops of one cycle), drawn as SVG and PNG and written atomically (a failed figure leaves no
-//! partial file).
+//! loops of one cycle), drawn as SVG and PNG and written by [`files`] through `deg_sim::output`.
 
 pub mod figure;
+pub mod files;
 pub mod heatmap;
 pub mod plot;

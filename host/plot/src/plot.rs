@@ -3,10 +3,12 @@
 //! Several series (core and reference) are overlaid with a legend. Axes carry units.
 //!
 //! Text is rendered by plotters' `ttf` feature (font-kit → fontconfig → DejaVu Sans on Debian);
-//! files are written through [`deg_sim::atomic_write`], so a failed plot leaves no partial file.
+//! files are written through [`crate::files`], with the run's other outputs.
 
-use deg_sim::atomic_write;
+use crate::figure::Paint;
+use crate::files;
 use deg_sim::error::{DrawError, HostError, OutputError};
+use deg_sim::output;
 use deg_sim::record::Sample;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -38,29 +40,53 @@ pub struct Figures<'a> {
     pub rs_ohm: f64,
 }
 
-/// Where the files go: `DIR/NAME.ext` for a directory (an existing one, or a path ending in
-/// `/`, which is created), `PREFIX-NAME.ext` otherwise.
+/// Where the files go: `DIR/NAME.svg` and `DIR/NAME.png` for a directory (an existing one,
+/// or a path ending in `/`, which is created), `PREFIX-NAME.svg` and `.png` for a prefix.
+/// A prefix with an extension (`--plot fig.png`) is refused: it reads as one file's name,
+/// and several figures are written.
 pub fn target_paths(arg: &Path, name: &str) -> Result<(PathBuf, PathBuf), HostError> {
-    let text = arg.to_string_lossy();
-    let base = if arg.is_dir() || text.ends_with('/') {
+    let base = if is_directory(arg) {
         std::fs::create_dir_all(arg).map_err(|source| OutputError::PlotDirectory {
             path: arg.to_path_buf(),
             source,
         })?;
         arg.join(name)
     } else {
-        let file = arg
-            .file_name()
-            .map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-        arg.with_file_name(format!("{file}-{name}"))
+        let prefix = checked_prefix(arg)?;
+        arg.with_file_name(format!("{prefix}-{name}"))
     };
-    Ok((base.with_extension("svg"), base.with_extension("png")))
+    let with = |ext: &str| {
+        let mut path = base.clone().into_os_string();
+        path.push(ext);
+        PathBuf::from(path)
+    };
+    Ok((with(".svg"), with(".png")))
+}
+
+/// Whether `--plot` names a directory: an existing one, or one to create (ends in `/`).
+fn is_directory(arg: &Path) -> bool {
+    arg.is_dir() || arg.to_string_lossy().ends_with('/')
+}
+
+/// The file-name prefix of `--plot PREFIX`, refused with an extension or as `-`.
+fn checked_prefix(arg: &Path) -> Result<String, HostError> {
+    let prefix = arg
+        .file_name()
+        .map_or_else(String::new, |f| f.to_string_lossy().into_owned());
+    if deg_sim::output::is_stdout(arg) || arg.extension().is_some() || prefix.is_empty() {
+        return Err(HostError::Usage(format!(
+            "--plot {}: give a directory (e.g. plots/) or a file-name prefix without an \
+             extension (e.g. plots/run): several figures are written, each as .svg and .png",
+            arg.display()
+        )));
+    }
+    Ok(prefix)
 }
 
 /// Checks, before a long run, that the figures can be written under `arg` (as
 /// [`target_paths`] places them); creates nothing that stays.
 pub fn check_target(arg: &Path) -> Result<(), HostError> {
-    if arg.is_dir() || arg.to_string_lossy().ends_with('/') {
+    if is_directory(arg) {
         // The directory is created when drawing: its nearest existing ancestor must take it.
         let mut dir = arg;
         while !dir.exists() {
@@ -79,10 +105,12 @@ pub fn check_target(arg: &Path) -> Result<(), HostError> {
             }
             .into());
         }
-        atomic_write::check_writable(&dir.join("timeseries.svg"))
+        output::check_writable(&dir.join("timeseries.svg"))
     } else {
-        let (svg, _) = target_paths(arg, "timeseries")?;
-        atomic_write::check_writable(&svg)
+        checked_prefix(arg)?;
+        let (svg, png) = target_paths(arg, "timeseries")?;
+        output::check_writable(&svg)?;
+        output::check_writable(&png)
     }
 }
 
@@ -95,7 +123,7 @@ const COLORS: [RGBColor; 4] = [
     RGBColor(148, 103, 189),
 ];
 
-/// Draws every figure under `arg`; returns the files written.
+/// Draws every figure under `arg` (written with the run's other outputs); returns the files.
 pub fn draw(arg: &Path, figures: &Figures<'_>) -> Result<Vec<PathBuf>, HostError> {
     let mut written = Vec::new();
     let jobs = [
@@ -103,37 +131,33 @@ pub fn draw(arg: &Path, figures: &Figures<'_>) -> Result<Vec<PathBuf>, HostError
         ("stress-loop", (800, 650), Figure::StressLoop),
         ("charge-loop", (800, 650), Figure::ChargeLoop),
     ];
-    for (name, size, figure) in jobs {
-        let (svg_path, png_path) = target_paths(arg, name)?;
-        let fail = |reason: DrawError| OutputError::Draw {
-            name: name.to_string(),
-            reason,
+    for (name, size, which) in jobs {
+        let (svg, png) = target_paths(arg, name)?;
+        let job = Job {
+            which,
+            size,
+            figures,
         };
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-            root.fill(&WHITE)
-                .map_err(|e| fail(DrawError::from_backend(e)))?;
-            paint(figure, &root, figures).map_err(fail)?;
-            root.present()
-                .map_err(|e| fail(DrawError::from_backend(e)))?;
-        }
-        atomic_write::write_file(&svg_path, |w| w.write_all(svg.as_bytes()))?;
-        written.push(svg_path);
-
-        let staging = atomic_write::staging(&png_path, ".png")?;
-        {
-            let root = BitMapBackend::new(staging.path(), size).into_drawing_area();
-            root.fill(&WHITE)
-                .map_err(|e| fail(DrawError::from_backend(e)))?;
-            paint(figure, &root, figures).map_err(fail)?;
-            root.present()
-                .map_err(|e| fail(DrawError::from_backend(e)))?;
-        }
-        atomic_write::persist(staging, &png_path)?;
-        written.push(png_path);
+        files::write_svg_png(&svg, &png, &job)?;
+        written.extend([svg, png]);
     }
     Ok(written)
+}
+
+/// One figure of a run, as something to paint.
+struct Job<'a> {
+    which: Figure,
+    size: (u32, u32),
+    figures: &'a Figures<'a>,
+}
+
+impl Paint for Job<'_> {
+    fn paint<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult {
+        paint(self.which, root, self.figures)
+    }
+    fn size(&self) -> (u32, u32) {
+        self.size
+    }
 }
 
 #[derive(Clone, Copy)]

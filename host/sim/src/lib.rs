@@ -2,11 +2,11 @@
 //!
 //! The model spec ([`model`]), the excitation ([`signal`]), what a run is asked for and returns
 //! ([`request`]), the two engines (the fixed-step core, [`core_run`], and the adaptive reference
-//! solver, [`reference`](mod@reference)) behind one entry point ([`simulation::run`]), and the records of a
-//! run ([`record`], [`report`], [`timeseries`]). No command line, no plotting. Data flows one
-//! way: excitation → engine → samples and energies → tools.
+//! solver, [`reference`](mod@reference)) behind one entry point ([`simulation::run`]), the
+//! records of a run ([`record`], [`report`], [`timeseries`]) and the one writer of output files
+//! ([`output`]). No command line, no plotting. Data flows one way: excitation → engine →
+//! samples and energies → tools.
 
-pub mod atomic_write;
 pub mod choice;
 pub mod control_run;
 pub mod core_run;
@@ -14,6 +14,7 @@ pub mod engine;
 pub mod error;
 pub mod failure;
 pub mod model;
+pub mod output;
 pub mod progress;
 pub mod record;
 pub mod reference;

@@ -12,6 +12,63 @@ pub enum OutputError {
         /// The target.
         path: PathBuf,
     },
+    /// The target is a device node, a FIFO or a socket, which a regular file must not replace.
+    #[error("cannot write {}: it is a {kind}, not a regular file; outputs go to regular files \
+             (for standard output leave the option off or give -)", .path.display())]
+    Special {
+        /// The target.
+        path: PathBuf,
+        /// What it is ("character device", "named pipe (FIFO)", ...).
+        kind: &'static str,
+    },
+    /// The target is a symbolic link to nothing.
+    #[error("cannot write {}: it is a symbolic link to {}, which does not exist \
+             (a link is written through only to an existing file)", .path.display(), .points_to.display())]
+    DanglingLink {
+        /// The link.
+        path: PathBuf,
+        /// What it points to.
+        points_to: PathBuf,
+    },
+    /// The target exists and is read-only.
+    #[error("cannot write {}: the file is read-only (mode {mode:04o}); make it writable or \
+             write to another file", .path.display())]
+    ReadOnlyFile {
+        /// The target.
+        path: PathBuf,
+        /// Its permission bits.
+        mode: u32,
+    },
+    /// The target's directory takes no new files.
+    #[error("cannot write {}: directory {} is read-only (no new file can be created in it)", .path.display(), .dir.display())]
+    ReadOnlyDirectory {
+        /// The target.
+        path: PathBuf,
+        /// Its directory.
+        dir: PathBuf,
+    },
+    /// The file name is longer than the file system takes.
+    #[error("cannot write {}: the file name is too long for the file system ({bytes} bytes; \
+             most take at most 255)", .path.display())]
+    NameTooLong {
+        /// The target.
+        path: PathBuf,
+        /// Length of its file name in bytes.
+        bytes: usize,
+    },
+    /// Two outputs of one run name the same file.
+    #[error("cannot write {}: two outputs of this run name the same file", .path.display())]
+    Twice {
+        /// The target.
+        path: PathBuf,
+    },
+    /// The target was replaced by a link or a special file while the run was writing.
+    #[error("cannot write {}: it was replaced by a link or a special file during the run; \
+             no output was written", .path.display())]
+    Changed {
+        /// The target.
+        path: PathBuf,
+    },
     /// The target's directory is missing or is not a directory.
     #[error("cannot write {}: {}", .path.display(), no_directory(dir, *exists))]
     NoDirectory {

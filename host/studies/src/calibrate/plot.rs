@@ -4,9 +4,9 @@
 use super::data::{PermittivityData, TensileData};
 use super::mechanical::MechanicalFit;
 use super::permittivity::{eps_r, PermittivityFit};
-use super::report::Staged;
 use super::tensile::{nominal_stress, stretch_at, Tolerance};
-use deg_sim::error::{DrawError, HostError, OutputError};
+use deg_plot::figure::Paint;
+use deg_sim::error::{DrawError, HostError};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -146,10 +146,7 @@ fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     (lo - pad)..(hi + pad)
 }
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure) -> Result<(), DrawError>
-where
-    DB::ErrorType: 'static,
-{
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure) -> Result<(), DrawError> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| DrawError::from_backend(e);
     root.fill(&WHITE).map_err(err)?;
     let all = || {
@@ -214,23 +211,20 @@ pub fn plot_paths(path: &Path) -> (PathBuf, PathBuf) {
     (with(".svg"), with(".png"))
 }
 
-/// Renders `fig` to PATH.svg and PATH.png, staged in `out`.
-pub fn stage_plots(out: &mut Staged, path: &Path, fig: &Figure) -> Result<(), HostError> {
+/// Renders `fig` to PATH.svg and PATH.png, written with the run's other outputs.
+pub fn write_plots(path: &Path, fig: &Figure) -> Result<(), HostError> {
     let (svg, png) = plot_paths(path);
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
-        draw(&root, fig).map_err(|reason| OutputError::Plot {
-            path: svg.clone(),
-            reason,
-        })?;
+    deg_plot::files::write_svg_png(&svg, &png, &Painted(fig))
+}
+
+/// A calibration figure as something `deg_plot` paints.
+struct Painted<'a>(&'a Figure);
+
+impl Paint for Painted<'_> {
+    fn paint<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), DrawError> {
+        draw(root, self.0)
     }
-    out.bytes(&svg, text.as_bytes())?;
-    let tmp = out.create(&png, ".png")?.to_path_buf();
-    let root = BitMapBackend::new(&tmp, SIZE).into_drawing_area();
-    draw(&root, fig).map_err(|reason| OutputError::Plot {
-        path: png.clone(),
-        reason,
-    })?;
-    Ok(())
+    fn size(&self) -> (u32, u32) {
+        SIZE
+    }
 }

@@ -1,18 +1,13 @@
 //! Output of a fit: a text table, JSON, and a TOML material/permittivity file in the scenario
 //! format (host/scenario/src/scenario_file.rs: `[material]` with `mu_pa`, `beta = [..]`,
-//! `gamma_dot_per_pa_s = [..]`; `[permittivity]` with `a`, `alpha = [α0, α1, α2, α3]`), and the
-//! staging of output files (written to a temporary file in the target directory, renamed into
-//! place only when every output is ready, so that a failure leaves no partial file).
+//! `gamma_dot_per_pa_s = [..]`; `[permittivity]` with `a`, `alpha = [α0, α1, α2, α3]`). The
+//! files are written by `deg_sim::output`, with the run's other outputs.
 
 use super::data::{PermittivityData, TensileData};
 use super::mechanical::MechanicalFit;
 use super::permittivity::PermittivityFit;
-use deg_sim::atomic_write::io_error;
-use deg_sim::error::{HostError, OutputError};
 use serde::Serialize;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-use tempfile::NamedTempFile;
 
 /// JSON of one branch.
 #[derive(Serialize)]
@@ -253,63 +248,4 @@ pub fn permittivity_toml(fit: &PermittivityFit, data: &PermittivityData) -> Stri
     let _ = writeln!(s, "a = {}", toml_float(fit.a));
     let _ = writeln!(s, "alpha = {}", toml_list(fit.alpha.iter().copied()));
     s
-}
-
-/// Output files prepared in temporary files beside their targets, renamed into place by
-/// [`Staged::commit`]. Dropping without committing deletes them.
-#[derive(Default)]
-pub struct Staged {
-    files: Vec<(NamedTempFile, PathBuf)>,
-}
-
-fn parent_dir(path: &Path) -> PathBuf {
-    match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    }
-}
-
-impl Staged {
-    /// A temporary file beside `target` with the given suffix (e.g. ".png", so that encoders
-    /// that go by the extension see it), to be renamed to `target` on commit.
-    pub fn create(&mut self, target: &Path, suffix: &str) -> Result<&Path, HostError> {
-        let dir = parent_dir(target);
-        let tmp = tempfile::Builder::new()
-            .prefix(".deg-calibrate-")
-            .suffix(suffix)
-            .tempfile_in(&dir)
-            .map_err(|e| {
-                // tempfile appends "at path <the temporary name>", which only confuses.
-                let text = e.to_string();
-                let reason = text.split(" at path ").next().unwrap_or(&text);
-                OutputError::CreateIn {
-                    path: target.to_path_buf(),
-                    dir: dir.to_path_buf(),
-                    reason: reason.to_string(),
-                }
-            })?;
-        self.files.push((tmp, target.to_path_buf()));
-        Ok(self.files.last().expect("just pushed").0.path())
-    }
-
-    /// Stages `bytes` for `target`.
-    pub fn bytes(&mut self, target: &Path, bytes: &[u8]) -> Result<(), HostError> {
-        let tmp = self.create(target, ".tmp")?.to_path_buf();
-        std::fs::write(&tmp, bytes).map_err(|e| io_error(target, e))
-    }
-
-    /// Renames every staged file into place (mode 0644 on Unix).
-    pub fn commit(self) -> Result<(), HostError> {
-        for (tmp, target) in self.files {
-            #[cfg(unix)]
-            {
-                use std::os::unix::fs::PermissionsExt;
-                let _ =
-                    std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644));
-            }
-            tmp.persist(&target)
-                .map_err(|e| io_error(&target, e.error))?;
-        }
-        Ok(())
-    }
 }

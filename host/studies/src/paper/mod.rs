@@ -351,7 +351,7 @@ pub fn reproduce(opts: &Options, progress: &Progress) -> Result<Reproduction, Ho
             source,
         })?;
         // Fail now, not after the run, if nothing can be written there.
-        deg_sim::atomic_write::check_writable(&dir.join("comparison.txt"))?;
+        deg_sim::output::check_writable(&dir.join("comparison.txt"))?;
     }
     let mut reg = Registry::default();
     let row_ids = rows::register(&mut reg, opts);

@@ -15,9 +15,9 @@ use super::cases::{self, PaperCase};
 use super::{Options, Registry, RunId, AMPLITUDES};
 use deg_plot::figure::{self, Axis, Line, Stroke, COLORS};
 use deg_scenario::settings::{DiodeLaw, Engine};
-use deg_sim::atomic_write;
 use deg_sim::error::{HostError, OutputError};
 use deg_sim::model::PaperModel;
+use deg_sim::output;
 use std::path::{Path, PathBuf};
 
 pub use loops::LOOP_STARTS_S;
@@ -81,7 +81,7 @@ impl Written<'_> {
     /// Writes `data/NAME`.
     fn data(&mut self, name: &str, text: &str) -> Result<(), HostError> {
         let path = self.data.join(name);
-        atomic_write::write_file(&path, |w| w.write_all(text.as_bytes()))?;
+        output::write_file(&path, |w| w.write_all(text.as_bytes()))?;
         self.files.push(path);
         Ok(())
     }
