@@ -126,3 +126,6 @@ pub fn io_error(target: &Path, source: io::Error) -> HostError {
     }
     .into()
 }
+
+#[cfg(test)]
+mod tests;

@@ -52,7 +52,7 @@ pub fn resolve(path: &Path) -> Result<Target, OutputError> {
     match std::fs::symlink_metadata(path) {
         Ok(meta) if meta.file_type().is_symlink() => through_link(path, &shown),
         Ok(meta) => existing_file(shown, given_dir, name, &meta),
-        Err(e) if e.kind() == io::ErrorKind::NotFound => new_file(shown, given_dir, name),
+        Err(e) if is_missing(&e) => new_file(shown, given_dir, name),
         Err(e) => Err(lookup_error(&shown, &given_dir, e)),
     }
 }
@@ -125,7 +125,7 @@ fn new_file(shown: PathBuf, dir: PathBuf, name: OsString) -> Result<Target, Outp
 fn writable_dir(shown: &Path, dir: &Path) -> Result<PathBuf, OutputError> {
     let meta = match std::fs::metadata(dir) {
         Ok(m) => m,
-        Err(e) if e.kind() == io::ErrorKind::NotFound || e.raw_os_error() == Some(20) => {
+        Err(e) if is_missing(&e) => {
             return Err(no_directory(shown, dir))
         }
         Err(e) => return Err(lookup_error(shown, dir, e)),
@@ -140,6 +140,14 @@ fn writable_dir(shown: &Path, dir: &Path) -> Result<PathBuf, OutputError> {
         });
     }
     std::fs::canonicalize(dir).map_err(|e| lookup_error(shown, dir, e))
+}
+
+/// Nothing there: the file, or a directory on its path (a file in the way counts as that).
+fn is_missing(e: &io::Error) -> bool {
+    matches!(
+        e.kind(),
+        io::ErrorKind::NotFound | io::ErrorKind::NotADirectory
+    )
 }
 
 fn no_directory(shown: &Path, dir: &Path) -> OutputError {
