@@ -91,11 +91,13 @@ struct Report {
 /// Runs `deg control`.
 pub fn execute(a: &ControlArgs) -> Result<(), HostError> {
     let (strategy, settings) = check(a)?;
-    if let Some(dir) = &a.plot {
-        std::fs::create_dir_all(dir).map_err(|source| OutputError::PlotDirectory {
-            path: dir.clone(),
-            source,
-        })?;
+    // The plot directory is created once the run has succeeded; only its place is checked now.
+    if let Some(dir) = a.plot.as_deref().filter(|d| d.exists() && !d.is_dir()) {
+        return Err(OutputError::PlotDirectoryTaken {
+            path: dir.to_path_buf(),
+            dir: dir.to_path_buf(),
+        }
+        .into());
     }
     let limits = TraceLimits {
         stretch_min: 0.2,
@@ -119,6 +121,10 @@ pub fn execute(a: &ControlArgs) -> Result<(), HostError> {
     let (totals, rows, points) = run_recorded(params, stretch, trace.span_s, run, every)
         .map_err(|e| HostError::Usage(e.to_string()))?;
     if let Some(dir) = &a.plot {
+        std::fs::create_dir_all(dir).map_err(|source| OutputError::PlotDirectory {
+            path: dir.clone(),
+            source,
+        })?;
         for file in plot(dir, &points, strategy)? {
             note(&format!("wrote {}", file.display()));
         }

@@ -221,6 +221,41 @@ fn a_full_disk_in_a_single_output_leaves_nothing() {
     assert!(names(dir.path()).is_empty());
 }
 
+#[test]
+fn a_verdict_on_complete_outputs_keeps_them() {
+    // compare --max-rel-err exceeded: exit 1, and the report asked for is written.
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(DEG)
+        .args([
+            "compare",
+            "--window-start",
+            "2",
+            "--max-rel-err",
+            "1e-12",
+            "-q",
+        ])
+        .args(["--out", "cmp.txt"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    refused(&out, 1, &["exceeds --max-rel-err"]);
+    assert_eq!(names(dir.path()), ["cmp.txt"]);
+    assert!(fs::metadata(dir.path().join("cmp.txt")).unwrap().len() > 100);
+}
+
+#[test]
+fn a_failed_control_run_creates_no_plot_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    fs::write(dir.path().join("t.csv"), "time_s\n0\n1\n").unwrap();
+    let out = Command::new(DEG)
+        .args(["control", "t.csv", "--plot", "figs/"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(names(dir.path()), ["t.csv"]);
+}
+
 #[cfg(unix)]
 mod unix {
     use super::*;

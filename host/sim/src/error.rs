@@ -97,6 +97,16 @@ impl HostError {
         }
     }
 
+    /// Whether this error is a verdict on outputs that are complete (some points of a sweep
+    /// failed, and are marked in its output; `compare --max-rel-err` exceeded): the run's
+    /// outputs are kept, where any other error discards them.
+    pub fn keeps_outputs(&self) -> bool {
+        matches!(
+            self,
+            HostError::PointsFailed { .. } | HostError::Compare(CompareError::Tolerance { .. })
+        )
+    }
+
     /// For a failure while running (not of the input or the settings), its message without
     /// the `error: ` prefix; `None` for bad input, parameters and outputs.
     pub fn failure(&self) -> Option<String> {

@@ -34,7 +34,8 @@ fn state() -> MutexGuard<'static, State> {
 }
 
 /// Runs `body` as one transaction: its outputs appear together when it returns `Ok` (and the
-/// commit succeeds), none when it fails.
+/// commit succeeds) or an error that [keeps them](HostError::keeps_outputs), none when it
+/// fails otherwise.
 pub fn transaction<T>(body: impl FnOnce() -> Result<T, HostError>) -> Result<T, HostError> {
     state().depth += 1;
     let result = body();
@@ -45,11 +46,11 @@ pub fn transaction<T>(body: impl FnOnce() -> Result<T, HostError>) -> Result<T, 
     }
     let waiting = std::mem::take(&mut s.waiting);
     let committed = match &result {
-        Ok(_) => commit_all(waiting),
-        Err(_) => {
+        Err(e) if !e.keeps_outputs() => {
             drop(waiting);
             Ok(())
         }
+        _ => commit_all(waiting),
     };
     s.temps.clear();
     drop(s);

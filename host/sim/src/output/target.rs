@@ -125,9 +125,7 @@ fn new_file(shown: PathBuf, dir: PathBuf, name: OsString) -> Result<Target, Outp
 fn writable_dir(shown: &Path, dir: &Path) -> Result<PathBuf, OutputError> {
     let meta = match std::fs::metadata(dir) {
         Ok(m) => m,
-        Err(e) if is_missing(&e) => {
-            return Err(no_directory(shown, dir))
-        }
+        Err(e) if is_missing(&e) => return Err(no_directory(shown, dir)),
         Err(e) => return Err(lookup_error(shown, dir, e)),
     };
     if !meta.is_dir() {

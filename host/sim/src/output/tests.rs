@@ -103,7 +103,10 @@ fn a_directory_swapped_for_a_link_does_not_redirect_the_file() {
         w.write_all(b"t,x\n")
     })
     .unwrap();
-    assert_eq!(fs::read_to_string(victim.join("passwd")).unwrap(), "root:x:0:0\n");
+    assert_eq!(
+        fs::read_to_string(victim.join("passwd")).unwrap(),
+        "root:x:0:0\n"
+    );
     assert_eq!(names(&victim), ["passwd"]);
     assert_eq!(fs::read_to_string(moved.join("passwd")).unwrap(), "t,x\n");
     assert_eq!(names(&moved), ["passwd"]);
