@@ -895,7 +895,7 @@ fn out_unwritable() {
         dir.path(),
         &["run", "--duration", "1", "--out", "/proc/deg-bad-input.csv"],
         1,
-        &["deg: error: cannot write /proc/deg-bad-input.csv: cannot create a file in /proc:"],
+        &["deg: error: cannot write /proc/deg-bad-input.csv: directory /proc is read-only"],
         &[],
     );
 }
@@ -1115,9 +1115,16 @@ fn calibration_out_in_a_missing_directory() {
     let dir = setup(&[("cal.csv", &data)]);
     fails(
         dir.path(),
-        &["calibrate", "permittivity", "--data", "cal.csv", "--out", "nodir/p.toml"],
+        &[
+            "calibrate",
+            "permittivity",
+            "--data",
+            "cal.csv",
+            "--out",
+            "nodir/p.toml",
+        ],
         1,
-        &["deg: error: cannot create nodir/p.toml (in directory nodir): No such file or directory"],
+        &["deg: error: cannot write nodir/p.toml: directory nodir does not exist"],
         &["cal.csv"],
     );
 }

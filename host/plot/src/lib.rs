@@ -7,4 +7,5 @@
 pub mod figure;
 pub mod files;
 pub mod heatmap;
+mod naming;
 pub mod plot;

@@ -108,17 +108,6 @@ pub enum OutputError {
         /// The system's error.
         source: io::Error,
     },
-    /// A file that cannot be created in its directory (the system's reason without the
-    /// temporary file's name).
-    #[error("cannot create {} (in directory {}): {reason}", .path.display(), .dir.display())]
-    CreateIn {
-        /// The target.
-        path: PathBuf,
-        /// Its directory.
-        dir: PathBuf,
-        /// The system's reason.
-        reason: String,
-    },
     /// A plot directory that cannot be created.
     #[error("cannot create plot directory {}: {source}", .path.display())]
     PlotDirectory {
@@ -138,16 +127,8 @@ pub enum OutputError {
     /// A figure the plotting backend failed to draw.
     #[error("cannot draw {name}: {reason}")]
     Draw {
-        /// The figure's name.
+        /// The figure's file.
         name: String,
-        /// The backend's reason.
-        reason: DrawError,
-    },
-    /// A plot file the plotting backend failed to draw.
-    #[error("plot {}: {reason}", .path.display())]
-    Plot {
-        /// The file.
-        path: PathBuf,
         /// The backend's reason.
         reason: DrawError,
     },
