@@ -58,7 +58,7 @@ fn a_long_name_is_said_to_be_too_long() {
     let near = format!("{}.csv", "b".repeat(250));
     let out = run_in(dir.path(), &["--out", &near]);
     assert!(out.status.success(), "{}", stderr(&out));
-    assert_eq!(names(dir.path()), [near.clone()]);
+    assert_eq!(names(dir.path()), std::slice::from_ref(&near));
     assert!(is_csv(&dir.path().join(&near)));
 }
 
