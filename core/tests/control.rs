@@ -1,7 +1,7 @@
 //! The harvesting controller: bounded work, fallback, ramp limit, determinism, and the error of
 //! its one-cycle prediction.
 
-use deg_core::StretchMemory;
+use deg_core::{max_replays, StretchMemory};
 use deg_core::{
     Breakdown, ControlFlags, ControlSettings, Controller, Decision, Generator, InitialState,
     Params, StepInput,
@@ -61,7 +61,7 @@ fn run(
 }
 
 #[test]
-fn a_decision_replays_at_most_candidates_times_memory_plus_one_steps() {
+fn a_decision_replays_at_most_max_replays_times_memory_plus_one_steps() {
     let s = ControlSettings::default_for_step(STEP_S);
     // Periods of 2 s and 9 s: 2 000 and 9 000 control steps per cycle into 64 samples.
     for period in [2.0, 9.0] {
@@ -70,7 +70,7 @@ fn a_decision_replays_at_most_candidates_times_memory_plus_one_steps() {
         for (d, _, _) in &decisions[1..] {
             assert!(d.lookahead_steps > 0);
             assert!(
-                d.lookahead_steps <= s.candidates as u32 * (M as u32 + 1),
+                d.lookahead_steps <= max_replays(s.candidates) * (M as u32 + 1),
                 "{d:?}"
             );
         }

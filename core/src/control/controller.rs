@@ -2,6 +2,7 @@
 
 use super::envelope::StrokeEnvelope;
 use super::memory::StretchMemory;
+use super::search::highest_safe;
 use super::settings::ControlSettings;
 use crate::error::ParamError;
 use crate::flags::Flags;
@@ -86,7 +87,8 @@ pub struct Decision<T> {
 ///
 /// Call [`Controller::observe`] after every control step with the model and the step's flags;
 /// apply [`Controller::voltage`] as the battery voltage of the next step. Work per step: one
-/// sample stored and one field ratio; per decision: at most `candidates × (M + 1)` model steps.
+/// sample stored and one field ratio; per decision: at most
+/// [`crate::max_replays`]`(candidates) × (M + 1)` model steps.
 #[derive(Clone, Debug)]
 pub struct Controller<T, const M: usize> {
     settings: ControlSettings<T>,
@@ -234,31 +236,18 @@ impl<T: Real, const M: usize> Controller<T, M> {
         if self.memory.steps() < self.settings.min_cycle_steps as u64 || self.memory.overflowed() {
             return self.fall_back(decision, lo, hi);
         }
-        let mut best: Option<Prediction<T>> = None;
-        let mut lowest = Prediction::default();
-        let mut any_trusted = false;
         let n = self.settings.candidates as u32;
-        for i in 0..n {
-            let v = lo + (hi - lo) * T::from_u32(i) / T::from_u32(n - 1);
-            let p = self.predict(model, v);
-            if i == 0 {
-                lowest = p;
-            }
-            decision.lookahead_steps = decision.lookahead_steps.saturating_add(p.steps);
-            any_trusted |= p.trusted;
-            if self.is_safe(&p) && best.is_none_or(|b| p.objective() > b.objective()) {
-                best = Some(p);
-            }
-        }
-        match best {
+        let search = highest_safe(lo, hi, n, |v| self.predict(model, v), |p| self.is_safe(p));
+        decision.lookahead_steps = search.steps;
+        match search.best {
             Some(p) => {
                 decision.voltage_v = p.voltage_v;
                 decision.prediction = p;
             }
-            None if !any_trusted => return self.fall_back(decision, lo, hi),
+            None if !search.any_trusted => return self.fall_back(decision, lo, hi),
             None => {
                 decision.voltage_v = lo;
-                decision.prediction = lowest;
+                decision.prediction = search.lowest;
                 decision.flags = ControlFlags::NO_SAFE_CANDIDATE;
             }
         }

@@ -5,8 +5,9 @@ use crate::error::{positive, within, ParamError};
 use crate::real::Real;
 use crate::registry::ParamField;
 
-/// Most candidate voltages a decision tries: with a memory of M samples a decision costs at
-/// most `MAX_CANDIDATES × (M + 1)` model steps.
+/// Most candidate voltages a decision chooses from: with a memory of M samples a decision
+/// replays at most [`crate::max_replays`]`(candidates)` of them (7 for 33), each of at most
+/// M + 1 model steps.
 pub const MAX_CANDIDATES: u8 = 33;
 
 /// What the controller may choose and what it must respect.

@@ -15,10 +15,11 @@
 //! by the stride's amplitude (uniform in [0.6, 1] × `stroke_limit`) in the first 15 % of the
 //! stride (a raised cosine), holds, and falls back in the next 25 %.
 //!
-//! The random numbers come from SplitMix64 (Steele, Lea, Flood, OOPSLA 2014), written out here
-//! because a seed must give the same trace on every platform and in every version, which the
-//! `rand` crate does not promise for its generators' streams.
+//! The random numbers come from the core's SplitMix64 ([`deg_core::splitmix_uniform`]), so that
+//! a seed gives the same trace on every platform and in every version. The firmware's sea
+//! ([`deg_core::Sea`]) draws from the same spectrum with fewer components, stepped by phasors.
 
+use deg_core::splitmix_uniform as uniform;
 use std::f64::consts::TAU;
 
 /// The settings of a generated wave trace.
@@ -52,16 +53,6 @@ impl Default for WaveSettings {
             components: 64,
         }
     }
-}
-
-/// SplitMix64: the next uniform number in [0, 1).
-fn uniform(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// A sea state: the stretch as a function of time.
