@@ -103,9 +103,8 @@ pub use breakdown::{Breakdown, BreakdownLaw, BreakdownStrength, REFERENCE_THICKN
 pub use choice::{write_name_list, Choice, UnknownChoice};
 pub use circuit::{Circuit, Diode, DiodeLaw};
 pub use control::{
-    max_replays, splitmix_uniform, ControlFlags, ControlSettings, Controller, Decision,
-    Prediction, Sea, SeaSettings, StretchMemory, Stroke, StrokeEnvelope, MAX_CANDIDATES,
-    MAX_ENVELOPE_CYCLES,
+    max_replays, splitmix_uniform, ControlFlags, ControlSettings, Controller, Decision, Prediction,
+    Sea, SeaSettings, StretchMemory, Stroke, StrokeEnvelope, MAX_CANDIDATES, MAX_ENVELOPE_CYCLES,
 };
 pub use cycle::{CycleHistory, CycleSummary, CycleTracker, StepExtremes};
 pub use energy::Energies;
