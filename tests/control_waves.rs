@@ -2,7 +2,9 @@
 
 use deg_core::{Breakdown, ControlSettings, Params};
 use deg_scenario::waves::{WaveSettings, Waves};
-use deg_sim::control_run::{best_fixed, run_controlled, ControlTotals, CycleRow, Strategy};
+use deg_sim::control_run::{
+    best_fixed, best_fixed_bisected, run_controlled, ControlTotals, CycleRow, Strategy,
+};
 
 const E_B: f64 = 100.0e6;
 const STEP_S: f64 = 1e-3;
@@ -47,7 +49,7 @@ fn compare(
             e.2.max(field),
         )
     });
-    let (v, fixed) = best_fixed(params, at, duration_s, s, &grid()).unwrap();
+    let (v, fixed) = best_fixed_bisected(params, at, duration_s, s, &grid()).unwrap();
     (mpc, v, fixed, error)
 }
 
@@ -79,6 +81,23 @@ fn a_wave_trace_is_a_function_of_its_seed() {
     assert_ne!(a.stretch_at(1.0), c.stretch_at(1.0));
 }
 
+/// The best constant voltage found by bisection is the full scan's, on a short trace of a seed
+/// no setting was chosen for.
+#[test]
+fn the_bisected_constant_voltage_is_the_full_scans() {
+    let waves = Waves::new(WaveSettings::default(), 7);
+    let at = |t: f64| waves.stretch_at(t);
+    let (s, grid) = (settings(), grid());
+    let full = best_fixed(params(), at, 60.0, s, &grid).unwrap();
+    let bisected = best_fixed_bisected(params(), at, 60.0, s, &grid).unwrap();
+    assert!(
+        full.0 > grid[0] && full.0 < grid[grid.len() - 1],
+        "{full:?}"
+    );
+    assert_eq!(full.0, bisected.0);
+    assert_eq!(full.1, bisected.1);
+}
+
 /// The measurement of docs/control.md (10-minute traces; not run in CI): the seeds the
 /// design was tried on (11–14) and seeds picked after it (21–24),
 /// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_seed`.
@@ -86,6 +105,14 @@ fn a_wave_trace_is_a_function_of_its_seed() {
 #[ignore]
 fn ratio_per_seed() {
     report(settings(), &[11, 12, 13, 14, 21, 22, 23, 24]);
+}
+
+/// The same on seeds no design step has seen (31–34),
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_held_out_seed`.
+#[test]
+#[ignore]
+fn ratio_per_held_out_seed() {
+    report(settings(), &[31, 32, 33, 34]);
 }
 
 /// The same with a larger safety factor on the planned fall (a sensitivity, not a setting).

@@ -289,3 +289,39 @@ pub fn best_fixed<const N: usize>(
         })
         .max_by(|a, b| a.1.delta_e_j.total_cmp(&b.1.delta_e_j))
 }
+
+/// [`best_fixed`] by bisection over the ascending grid `voltages`: the highest voltage that
+/// passes the rule, in ⌈log₂ n⌉ + 2 runs instead of n. It assumes what a constant voltage
+/// shows: a higher voltage traps more charge, so the field and the electrical stress that take
+/// the tension away grow with it (the voltages that pass are the lowest k), and ΔE grows with
+/// it among those that pass. `tests/control_waves.rs` checks it against the full scan.
+pub fn best_fixed_bisected<const N: usize>(
+    params: Params<f64, N>,
+    stretch: impl Fn(f64) -> f64 + Sync,
+    duration_s: f64,
+    settings: ControlSettings<f64>,
+    voltages: &[f64],
+) -> Option<(f64, ControlTotals)> {
+    let margin = settings.field_margin;
+    let run = |i: usize| {
+        let v = *voltages.get(i)?;
+        let (t, _) =
+            run_controlled(params, &stretch, duration_s, Strategy::Fixed(v), settings).ok()?;
+        t.passes(margin).then_some((v, t))
+    };
+    let mut best = run(0)?;
+    let last = voltages.len() - 1;
+    if let Some(top) = run(last) {
+        return Some(top);
+    }
+    // Voltage `good` passes, `bad` does not.
+    let (mut good, mut bad) = (0, last);
+    while bad - good > 1 {
+        let mid = good + (bad - good) / 2;
+        match run(mid) {
+            Some(found) => (good, best) = (mid, found),
+            None => bad = mid,
+        }
+    }
+    Some(best)
+}
