@@ -107,6 +107,14 @@ fn ratio_per_seed() {
     report(settings(), &[11, 12, 13, 14, 21, 22, 23, 24]);
 }
 
+/// The seeds the design is tried on (11–14), for a change in design,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_design_seed`.
+#[test]
+#[ignore]
+fn ratio_per_design_seed() {
+    report(settings(), &[11, 12, 13, 14]);
+}
+
 /// The same on seeds no design step has seen (31–34),
 /// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_held_out_seed`.
 #[test]
@@ -115,15 +123,17 @@ fn ratio_per_held_out_seed() {
     report(settings(), &[31, 32, 33, 34]);
 }
 
-/// The same with a larger safety factor on the planned fall (a sensitivity, not a setting).
+/// The design seeds with the smaller safety factor on the planned fall that the controller
+/// had before planning for the highest crest (a sensitivity, not a setting),
+/// `cargo test --release --test control_waves -- --ignored --nocapture shallower_troughs`.
 #[test]
 #[ignore]
-fn ratio_per_seed_deeper_troughs() {
+fn ratio_per_design_seed_shallower_troughs() {
     let s = ControlSettings {
-        stroke_scale: 1.15,
+        stroke_scale: 1.05,
         ..settings()
     };
-    report(s, &[11, 12, 13, 14, 21, 22, 23, 24]);
+    report(s, &[11, 12, 13, 14]);
 }
 
 fn report(s: ControlSettings<f64>, seeds: &[u64]) {

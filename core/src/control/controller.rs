@@ -313,16 +313,27 @@ impl<T: Real, const M: usize> Controller<T, M> {
         p
     }
 
-    /// The coming cycle's plan: the last cycle's shape and rise from the present stretch (the
-    /// charge guard makes a larger rise harmless), its fall stretched to `stroke_scale` times
-    /// the fall to the lowest trough of the envelope (never less than the last cycle's own).
+    /// The coming cycle's plan: the last cycle's shape from the present stretch, its rise
+    /// stretched to reach the highest crest of the envelope and its fall to `stroke_scale`
+    /// times the fall to the lowest trough of the envelope (neither less than the last
+    /// cycle's own). Planning the last crest only, the charge guard (which caps the charge at
+    /// the plan's) cut every larger wave short: on the design seeds that harvested 0.49–0.96 of
+    /// the best constant voltage, against 0.72–1.21 with the highest crest (docs/control.md).
     fn plan(&self) -> Plan<T> {
         let last = self.memory.stroke();
+        let tiny = T::from_f64(1e-9);
         let peak_stretch = self.memory.origin() + last.rise;
-        let planned_peak = self.memory.latest() + last.rise;
+        let highest = self.envelope.highest().unwrap_or(last.trough + last.fall);
+        let rise = last.rise.max(highest - self.memory.latest());
+        let rise_gain = if last.rise > tiny {
+            rise / last.rise
+        } else {
+            T::ONE
+        };
+        let planned_peak = self.memory.latest() + rise_gain * last.rise;
         let lowest = self.envelope.lowest().unwrap_or(last.trough);
         let fall = self.settings.stroke_scale * last.fall.max(planned_peak - lowest);
-        let fall_gain = if last.fall > T::from_f64(1e-9) {
+        let fall_gain = if last.fall > tiny {
             fall / last.fall
         } else {
             self.settings.stroke_scale
@@ -330,7 +341,7 @@ impl<T: Real, const M: usize> Controller<T, M> {
         Plan {
             peak: last.peak,
             peak_stretch,
-            rise_gain: T::ONE,
+            rise_gain,
             fall_gain,
         }
     }

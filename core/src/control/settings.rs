@@ -42,8 +42,8 @@ pub struct ControlSettings<T> {
 
 impl<T: Real> ControlSettings<T> {
     /// Margin 0.6, 0.1–10 kV, 500 V per cycle, 17 candidates, start at 1 kV, 1 ms steps, the
-    /// fall to the lowest trough of the last 16 cycles times 1.05, the charge guard on, cycles
-    /// of at least 100 steps.
+    /// rise to the highest crest and the fall to the lowest trough of the last 16 cycles, the
+    /// fall times 1.15, the charge guard on, cycles of at least 100 steps.
     pub fn default_for_step(step_s: T) -> Self {
         ControlSettings {
             field_margin: T::from_f64(0.6),
@@ -53,7 +53,7 @@ impl<T: Real> ControlSettings<T> {
             initial_v: T::from_f64(1000.0),
             candidates: 17,
             step_s,
-            stroke_scale: T::from_f64(1.05),
+            stroke_scale: T::from_f64(1.15),
             envelope_cycles: 16,
             charge_guard: true,
             min_cycle_steps: 100,
