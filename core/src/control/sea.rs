@@ -112,7 +112,7 @@ impl<T: Real, const K: usize> Sea<T, K> {
     pub fn stretch(&self) -> T {
         let mut x = T::ZERO;
         for (a, p) in self.amplitude.iter().zip(self.phasor.iter()) {
-            x = x + *a * p.0;
+            x += *a * p.0;
         }
         let two = T::from_f64(2.0);
         let tanh = T::ONE - two / ((two * x / self.limit).exp() + T::ONE);
