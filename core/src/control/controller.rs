@@ -2,6 +2,7 @@
 
 use super::envelope::StrokeEnvelope;
 use super::memory::StretchMemory;
+use super::search::highest_safe;
 use super::settings::ControlSettings;
 use crate::error::ParamError;
 use crate::flags::Flags;
@@ -86,7 +87,8 @@ pub struct Decision<T> {
 ///
 /// Call [`Controller::observe`] after every control step with the model and the step's flags;
 /// apply [`Controller::voltage`] as the battery voltage of the next step. Work per step: one
-/// sample stored and one field ratio; per decision: at most `candidates × (M + 1)` model steps.
+/// sample stored and one field ratio; per decision: at most
+/// [`crate::max_replays`]`(candidates) × (M + 1)` model steps.
 #[derive(Clone, Debug)]
 pub struct Controller<T, const M: usize> {
     settings: ControlSettings<T>,
@@ -234,31 +236,18 @@ impl<T: Real, const M: usize> Controller<T, M> {
         if self.memory.steps() < self.settings.min_cycle_steps as u64 || self.memory.overflowed() {
             return self.fall_back(decision, lo, hi);
         }
-        let mut best: Option<Prediction<T>> = None;
-        let mut lowest = Prediction::default();
-        let mut any_trusted = false;
         let n = self.settings.candidates as u32;
-        for i in 0..n {
-            let v = lo + (hi - lo) * T::from_u32(i) / T::from_u32(n - 1);
-            let p = self.predict(model, v);
-            if i == 0 {
-                lowest = p;
-            }
-            decision.lookahead_steps = decision.lookahead_steps.saturating_add(p.steps);
-            any_trusted |= p.trusted;
-            if self.is_safe(&p) && best.is_none_or(|b| p.objective() > b.objective()) {
-                best = Some(p);
-            }
-        }
-        match best {
+        let search = highest_safe(lo, hi, n, |v| self.predict(model, v), |p| self.is_safe(p));
+        decision.lookahead_steps = search.steps;
+        match search.best {
             Some(p) => {
                 decision.voltage_v = p.voltage_v;
                 decision.prediction = p;
             }
-            None if !any_trusted => return self.fall_back(decision, lo, hi),
+            None if !search.any_trusted => return self.fall_back(decision, lo, hi),
             None => {
                 decision.voltage_v = lo;
-                decision.prediction = lowest;
+                decision.prediction = search.lowest;
                 decision.flags = ControlFlags::NO_SAFE_CANDIDATE;
             }
         }
@@ -324,16 +313,27 @@ impl<T: Real, const M: usize> Controller<T, M> {
         p
     }
 
-    /// The coming cycle's plan: the last cycle's shape and rise from the present stretch (the
-    /// charge guard makes a larger rise harmless), its fall stretched to `stroke_scale` times
-    /// the fall to the lowest trough of the envelope (never less than the last cycle's own).
+    /// The coming cycle's plan: the last cycle's shape from the present stretch, its rise
+    /// stretched to reach the highest crest of the envelope and its fall to `stroke_scale`
+    /// times the fall to the lowest trough of the envelope (neither less than the last
+    /// cycle's own). Planning the last crest only, the charge guard (which caps the charge at
+    /// the plan's) cut every larger wave short: on the design seeds that harvested 0.49–0.96 of
+    /// the best constant voltage, against 0.72–1.21 with the highest crest (docs/control.md).
     fn plan(&self) -> Plan<T> {
         let last = self.memory.stroke();
+        let tiny = T::from_f64(1e-9);
         let peak_stretch = self.memory.origin() + last.rise;
-        let planned_peak = self.memory.latest() + last.rise;
+        let highest = self.envelope.highest().unwrap_or(last.trough + last.fall);
+        let rise = last.rise.max(highest - self.memory.latest());
+        let rise_gain = if last.rise > tiny {
+            rise / last.rise
+        } else {
+            T::ONE
+        };
+        let planned_peak = self.memory.latest() + rise_gain * last.rise;
         let lowest = self.envelope.lowest().unwrap_or(last.trough);
         let fall = self.settings.stroke_scale * last.fall.max(planned_peak - lowest);
-        let fall_gain = if last.fall > T::from_f64(1e-9) {
+        let fall_gain = if last.fall > tiny {
             fall / last.fall
         } else {
             self.settings.stroke_scale
@@ -341,7 +341,7 @@ impl<T: Real, const M: usize> Controller<T, M> {
         Plan {
             peak: last.peak,
             peak_stretch,
-            rise_gain: T::ONE,
+            rise_gain,
             fall_gain,
         }
     }
