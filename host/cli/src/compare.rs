@@ -9,9 +9,10 @@ use deg_plot::plot::Series;
 use deg_scenario::case::{cycle_windows, Case, Drive};
 use deg_sim::core_run;
 use deg_sim::error::{CompareError, HostError};
+use deg_sim::number::{derived, number};
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
-use deg_sim::report::{format_metric, short, KEYS, LABELS};
+use deg_sim::report::{format_metric, KEYS, LABELS};
 use deg_sim::simulation::{self, Grid, Outcome, Request, StepRange};
 use deg_studies::compare::{compare, Comparison};
 use deg_studies::compare_envelope::{envelope_pairs, EnvelopePair};
@@ -268,10 +269,10 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
         s,
         "engines    {} (dt = {} s) against the reference (rtol = {:e}, {reference_steps} steps)",
         engine_label(case),
-        short(sc.dt_s),
+        number(sc.dt_s),
         sc.rtol
     );
-    let (t0, t1) = (short(t0), short(t1));
+    let (t0, t1) = (derived(t0), derived(t1));
     let _ = writeln!(s, "compared   {n} cycle(s) in [{t0}, {t1}] s\n");
     let _ = writeln!(
         s,

@@ -8,9 +8,10 @@ use deg_scenario::case::Case;
 use deg_scenario::scenario::Scenario;
 use deg_scenario::settings::{Engine, Published};
 use deg_sim::error::HostError;
+use deg_sim::number::{derived, number};
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
-use deg_sim::report::{format_metric, metrics_csv, short, CycleMetrics, KEYS, LABELS};
+use deg_sim::report::{format_metric, metrics_csv, CycleMetrics, KEYS, LABELS};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -94,7 +95,7 @@ pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
     let (t0, t1) = window.times(case.dt_s());
     warn_crossed(
         &envelope,
-        &format!("the window [{}, {}] s", short(t0), short(t1)),
+        &format!("the window [{}, {}] s", derived(t0), derived(t1)),
     );
     let text = match a.format {
         Format::Json => json_text(&CycleJson {
@@ -131,7 +132,7 @@ fn table(
     let _ = writeln!(s, "model   {}", sc.model_summary());
     let _ = writeln!(s, "drive   {}", case.drive_label());
     let _ = writeln!(s, "engine  {}", engine_line(sc, steps));
-    let _ = writeln!(s, "window  [{}, {}] s", short(t0), short(t1));
+    let _ = writeln!(s, "window  [{}, {}] s", derived(t0), derived(t1));
     let _ = writeln!(s);
     let published = sc.published.as_ref();
     metric_rows(&mut s, m, published);
@@ -172,7 +173,7 @@ fn engine_line(sc: &Scenario, steps: u64) -> String {
         Engine::Core => format!(
             "core {:?}, dt = {} s{}, {steps} steps",
             sc.precision,
-            short(sc.dt_s),
+            number(sc.dt_s),
             sc.steps_per_cycle
                 .map_or(String::new(), |n| format!(" ({n} per cycle)"))
         )
@@ -181,7 +182,7 @@ fn engine_line(sc: &Scenario, steps: u64) -> String {
         Engine::Reference => format!(
             "reference, rtol = {:e}, sampled every {} s",
             sc.rtol,
-            short(sc.dt_s)
+            number(sc.dt_s)
         ),
     }
 }

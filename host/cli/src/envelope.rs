@@ -9,8 +9,9 @@ use deg_plot::figure;
 use deg_scenario::case::Case;
 use deg_sim::error::{HostError, OutputError};
 use deg_sim::failure::CycleEnvelope;
+use deg_sim::number::{derived, number};
 use deg_sim::progress::Progress;
-use deg_sim::report::{short, CycleMetrics};
+use deg_sim::report::CycleMetrics;
 use deg_studies::envelope::{mode_name, CyclePath, EnvelopeRegion};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -124,7 +125,7 @@ pub fn execute(a: &EnvelopeArgs) -> Result<(), HostError> {
         .ok_or_else(|| HostError::from(deg_sim::error::InternalError::EmptyWindow))?;
     warn_crossed(
         &margins,
-        &format!("the window [{}, {}] s", short(t0), short(t1)),
+        &format!("the window [{}, {}] s", derived(t0), derived(t1)),
     );
     let path = CyclePath::new(&sc.spec, &outcome.samples[0]);
     let metrics = CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3());
@@ -139,7 +140,7 @@ pub fn execute(a: &EnvelopeArgs) -> Result<(), HostError> {
             path: dir.clone(),
             source,
         })?;
-        let label = format!("cycle [{}, {}] s", short(t0), short(t1));
+        let label = format!("cycle [{}, {}] s", derived(t0), derived(t1));
         let title = format!("operating envelope, {}", sc.model_summary());
         let panels = deg_studies::envelope::figure(&title, &region, Some((&path, &label)));
         for f in figure::write(dir, "envelope", &panels)? {
@@ -202,7 +203,7 @@ fn table(r: &Report, model: &str) -> String {
     let _ = writeln!(
         s,
         "operating envelope (quasi-static, λ from 1 to λ_R = {}):",
-        short(r.rupture_stretch)
+        number(r.rupture_stretch)
     );
     for m in &r.modes {
         let _ = writeln!(
@@ -220,8 +221,8 @@ fn table(r: &Report, model: &str) -> String {
     let _ = writeln!(
         s,
         "cycle [{}, {}] s:",
-        short(c.window_start_s),
-        short(c.window_end_s)
+        derived(c.window_start_s),
+        derived(c.window_end_s)
     );
     let _ = writeln!(
         s,

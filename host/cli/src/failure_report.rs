@@ -54,8 +54,8 @@ pub fn pair_lines(s: &mut String, pairs: &[EnvelopePair]) {
         let _ = writeln!(
             s,
             "\nfailure margins of the cycle [{}, {}] s (docs/model.md §13):",
-            deg_sim::report::short(p.window_s.0),
-            deg_sim::report::short(p.window_s.1)
+            deg_sim::number::derived(p.window_s.0),
+            deg_sim::number::derived(p.window_s.1)
         );
         let _ = writeln!(
             s,

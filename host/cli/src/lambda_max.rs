@@ -159,17 +159,17 @@ fn setup_lines(s: &mut String, sc: &Scenario, engine: &str) {
         sc.drive.mean,
         sc.drive.frequency_hz,
         sc.drive.battery_v,
-        deg_sim::report::short(sc.drive.ramp_s)
+        deg_sim::number::number(sc.drive.ramp_s)
     );
     let _ = writeln!(
         s,
         "engine  {engine}{}",
         match sc.engine {
-            Engine::Core => format!(", dt = {} s", deg_sim::report::short(sc.dt_s)),
+            Engine::Core => format!(", dt = {} s", deg_sim::number::number(sc.dt_s)),
             Engine::Reference => format!(
                 ", rtol = {:e}, sampled every {} s",
                 sc.rtol,
-                deg_sim::report::short(sc.dt_s)
+                deg_sim::number::number(sc.dt_s)
             ),
         }
     );
@@ -204,7 +204,7 @@ fn method_lines(s: &mut String, r: &LambdaMax, law: EvolutionLaw, sampling: Samp
     let _ = writeln!(
         s,
         "stable  warm-up {} s{}; at Λ = {:.5} min S moved {:.2e} (in Λ) over the last 5 τ, estimated residual {:.1e}",
-        deg_sim::report::short(r.warmup_s),
+        deg_sim::number::derived(r.warmup_s),
         if r.tau_s > 0.0 {
             format!(" = {:.1} τ (τ = 2/(βμΓ̇) = {:.2} s)", r.warmup_s / r.tau_s, r.tau_s)
         } else {

@@ -12,7 +12,7 @@ use deg_sim::core_run;
 use deg_sim::error::HostError;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
-use deg_sim::report::{cycles_csv, cycles_table, short, summary_from_samples, CycleRow};
+use deg_sim::report::{cycles_csv, cycles_table, summary_from_samples, CycleRow};
 use deg_sim::simulation::{self, Grid, Outcome, Request, StepRange};
 use std::path::{Path, PathBuf};
 
@@ -253,7 +253,7 @@ fn cycles_report(case: &Case, rows: &[CycleRow], steps: u64) -> String {
         case.drive_label(),
         sc.model_summary(),
         engine_label(case),
-        short(case.dt_s())
+        deg_sim::number::number(case.dt_s())
     );
     if rows.is_empty() {
         t.push_str(&format!(

@@ -7,9 +7,9 @@ use deg_plot::plot::{self, Figures, Series};
 use deg_scenario::case::Case;
 use deg_sim::atomic_write;
 use deg_sim::error::HostError;
+use deg_sim::number::derived;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
-use deg_sim::report::short;
 use deg_sim::simulation::{self, Grid, Request, StepRange};
 use deg_sim::timeseries;
 use std::path::{Path, PathBuf};
@@ -78,8 +78,8 @@ pub fn series_grid(series: &SeriesArgs, dt: f64, steps: u64) -> Result<Grid, Hos
     if start > steps {
         return Err(HostError::Usage(format!(
             "--from {} s is after the end of the run ({} s)",
-            deg_sim::error::number(from),
-            deg_sim::error::number(steps as f64 * dt)
+            deg_sim::number::number(from),
+            deg_sim::number::derived(steps as f64 * dt)
         )));
     }
     Ok(Grid {
@@ -136,7 +136,7 @@ pub fn draw_plots(
         title: case.summary(),
         timeseries: series.to_vec(),
         cycle: cycle.to_vec(),
-        cycle_label: format!("cycle [{}, {}] s", short(a), short(b)),
+        cycle_label: format!("cycle [{}, {}] s", derived(a), derived(b)),
         rs_ohm: case.scenario.spec.circuit.rs_ohm,
     };
     for f in plot::draw(target, &figures)? {

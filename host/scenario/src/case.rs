@@ -5,7 +5,8 @@ use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
 use deg_core::CycleSummary;
-use deg_sim::error::{number, HostError, InternalError};
+use deg_sim::error::{HostError, InternalError};
+use deg_sim::number::{derived, number, significant};
 use deg_sim::progress::Progress;
 use deg_sim::signal::{CosineExcitation, Excitation};
 use deg_sim::simulation::{self, Grid, Outcome, Request, StepRange};
@@ -168,11 +169,12 @@ impl Case {
         }
         if steps > MAX_STEPS as f64 {
             return Err(HostError::Usage(format!(
-                "the run ({} s at dt = {} s) would take {steps:.3e} steps, more than the {:e} \
+                "the run ({} s at dt = {} s) would take {} steps, more than the {} \
                  allowed: shorten --duration (or the trace) or lengthen --dt",
                 number(d),
                 number(dt),
-                MAX_STEPS as f64
+                significant(steps, 4),
+                number(MAX_STEPS as f64)
             )));
         }
         Ok(steps as u64)
@@ -187,9 +189,9 @@ impl Case {
             let (a, b) = w.times(dt);
             return Err(HostError::Usage(format!(
                 "the energy window [{}, {}] s ends after the run ({} s): lengthen --duration or lower --window-start",
-                number(a),
-                number(b),
-                number(steps as f64 * dt)
+                derived(a),
+                derived(b),
+                derived(steps as f64 * dt)
             )));
         }
         Ok(w)
@@ -219,7 +221,7 @@ impl Case {
                 "trace {} ({} rows, {} s)",
                 t.path.display(),
                 t.rows,
-                deg_sim::report::short(t.span_s)
+                derived(t.span_s)
             ),
             Drive::Cosine(c) => format!(
                 "λ = {} − {} cos(2π·{} Hz·t), φo ramped to {} V over {} s",
@@ -227,7 +229,7 @@ impl Case {
                 c.amplitude,
                 c.frequency_hz,
                 c.battery_v,
-                deg_sim::report::short(c.ramp_s)
+                number(c.ramp_s)
             ),
         }
     }

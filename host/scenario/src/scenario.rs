@@ -127,7 +127,7 @@ fn require(
     } else {
         Err(v.origin.error(format!(
             "{key} = {}: expected {expected}",
-            deg_sim::error::number(v.value)
+            deg_sim::number::number(v.value)
         )))
     }
 }
@@ -308,8 +308,8 @@ fn stretch(s: &Settings, kind: DriveKind, spec: &ModelSpec) -> Result<(f64, f64)
         return Err(culprit.error(format!(
             "the stretch λo ± Λ = {} ± {} leaves the accepted range [{lo}, {hi}] \
              (options.stretch_min/stretch_max)",
-            deg_sim::error::number(mean),
-            deg_sim::error::number(amp)
+            deg_sim::number::number(mean),
+            deg_sim::number::number(amp)
         )));
     }
     Ok((mean, amp))
@@ -377,7 +377,7 @@ fn time_step(
         ]);
         return Err(origin.error(format!(
             "time step {} s exceeds options.dt_max_s = {} s (raise --dt-max or shorten the step)",
-            deg_sim::error::number(dt_s),
+            deg_sim::number::number(dt_s),
             spec.options.dt_max_s
         )));
     }
@@ -441,7 +441,7 @@ fn at_setting(e: ParamError, s: &Settings) -> HostError {
     setting_origin(e.field, s).error(format!(
         "{} = {}: expected {}",
         e.name(),
-        deg_sim::error::number(e.value),
+        deg_sim::number::number(e.value),
         e.expected
     ))
 }

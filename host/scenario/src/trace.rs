@@ -10,7 +10,8 @@
 //! samples it at its fixed step, the reference integrates it. Time is measured from the first
 //! row (a trace whose first time is t0 runs as if it started at 0).
 
-use deg_sim::error::{number, HostError};
+use deg_sim::error::HostError;
+use deg_sim::number::number;
 use deg_sim::signal::{Pchip, TraceExcitation};
 use std::path::{Path, PathBuf};
 

@@ -155,13 +155,3 @@ impl fmt::Display for Located<'_> {
         write!(f, ": {}", self.message)
     }
 }
-
-/// A number for a message: plain when readable (1e-4 ≤ |x| < 1e15), else in exponent form
-/// (`{}` would print 1e300 with 300 digits).
-pub fn number(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}

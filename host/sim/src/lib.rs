@@ -14,6 +14,7 @@ pub mod engine;
 pub mod error;
 pub mod failure;
 pub mod model;
+pub mod number;
 pub mod progress;
 pub mod record;
 pub mod reference;

@@ -2,6 +2,7 @@
 //! unit), η a fraction; and their table, CSV and JSON forms. Everything upstream is SI (J).
 
 use crate::failure::{CycleEnvelope, ENVELOPE_KEYS};
+use crate::number::{decimals, number};
 use crate::record::Sample;
 use deg_core::{CycleSummary, Energies};
 use serde::Serialize;
@@ -289,32 +290,16 @@ const ENVELOPE_UNITS: &str = "   [MV/m]       [-]     [-]       [-]";
 
 /// One metrics set as a two-line CSV (header of [`KEYS`], values).
 pub fn metrics_csv(m: &CycleMetrics) -> String {
-    let values: Vec<String> = m.values().iter().map(|v| v.to_string()).collect();
+    let values: Vec<String> = m.values().iter().map(|&v| number(v)).collect();
     format!("{}\n{}\n", KEYS.join(","), values.join(","))
-}
-
-/// A time or other value for humans: at most 6 decimals, trailing zeros dropped
-/// (`200.00000000000003` → `200`, `0.009000000000000001` → `0.009`).
-pub fn short(x: f64) -> String {
-    let s = format!("{x:.6}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    if s == "-0" {
-        "0".into()
-    } else {
-        s
-    }
 }
 
 /// The value column of a metrics table: energies with 4 decimals, η in %.
 pub fn format_metric(index: usize, value: f64) -> String {
     if index == 9 {
-        format!("{:.3}", value * 100.0)
+        decimals(value * 100.0, 3)
     } else {
-        format!("{value:.4}")
+        decimals(value, 4)
     }
 }
 
@@ -341,13 +326,5 @@ mod tests {
             assert!(json.get(k).is_some(), "{k}");
         }
         assert_eq!(CycleMetrics::from_values(m.values()), m);
-    }
-
-    #[test]
-    fn short_numbers() {
-        assert_eq!(short(200.00000000000003), "200");
-        assert_eq!(short(0.009000000000000001), "0.009");
-        assert_eq!(short(59.992294), "59.992294");
-        assert_eq!(short(-1e-9), "0");
     }
 }

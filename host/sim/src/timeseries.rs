@@ -5,6 +5,7 @@
 //! 8 INPUT_SATURATED, 16 INPUT_INVALID, 32 DIODE_NOT_CONVERGED, 64 VISCOUS_SATURATED,
 //! 128 CYCLE_CLOSED; always 0 for the reference).
 
+use crate::number::number;
 use crate::record::Sample;
 use std::io::{self, Write};
 
@@ -32,17 +33,6 @@ pub fn header(branches: usize) -> String {
     h
 }
 
-/// A number in the shortest form that reads back to the same f64: plain for magnitudes in
-/// [1e-3, 1e7) (and 0), scientific otherwise.
-pub fn number(x: f64) -> String {
-    let a = x.abs();
-    if x == 0.0 || (1e-3..1e7).contains(&a) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
 /// Writes the header and the rows.
 pub fn write_csv(out: &mut dyn Write, samples: &[Sample], branches: usize) -> io::Result<()> {
     writeln!(out, "{}", header(branches))?;
@@ -66,15 +56,6 @@ pub fn write_csv(out: &mut dyn Write, samples: &[Sample], branches: usize) -> io
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn numbers_round_trip() {
-        for x in [0.0, 1.5, -2.25e-9, 3.0e12, 200.001, 1e-3, 0.000999] {
-            assert_eq!(number(x).parse::<f64>().unwrap(), x);
-        }
-        assert_eq!(number(4.5e-8), "4.5e-8");
-        assert_eq!(number(200.5), "200.5");
-    }
 
     #[test]
     fn header_and_row_agree() {

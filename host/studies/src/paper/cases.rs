@@ -252,7 +252,7 @@ pub fn model_name(m: PaperModel) -> &'static str {
 
 /// 200 → "200", 200.5 → "200.5", 200.0928505 → "200.0929".
 pub fn fmt_time(t: f64) -> String {
-    deg_plot::figure::trim_number(&format!("{t:.4}"))
+    deg_sim::number::trimmed(t, 4)
 }
 
 #[cfg(test)]
