@@ -376,7 +376,7 @@ fn trace_shorter_than_one_step() {
         dir.path(),
         &["replay", "t.csv", "--out", "out.csv"],
         2,
-        &["deg: usage error: the run (0.0001 s) is shorter than one time step (0.001 s)"],
+        &["deg: usage error: the run (1e-4 s) is shorter than one time step (0.001 s)"],
         &["t.csv"],
     );
 }
