@@ -5,6 +5,10 @@
 //! loops of one cycle), drawn as SVG and PNG and written atomically (a failed figure leaves no
 //! partial file).
 
+mod axis;
+mod contour;
 pub mod figure;
 pub mod heatmap;
+mod lines;
+mod palette;
 pub mod plot;
