@@ -5,6 +5,8 @@
 //! decades (labelled with the value itself) and light grid lines at 2…9 × each decade; every
 //! figure therefore has the same coordinate type.
 
+use crate::ticks::{decade_label, tick_labels};
+use deg_sim::number::significant;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 
 /// One axis: its label (with the unit), its range in data units and whether it is logarithmic.
@@ -82,17 +84,29 @@ impl Axis {
         }
     }
 
-    /// The tick label of a drawing coordinate.
-    pub fn tick_label(&self, c: f64) -> String {
+    /// The labels of the labelled ticks ([`Ticked::bold`] of [`Axis::spec`]), in order:
+    /// decades on a log axis, else the fewest digits that tell the ticks apart
+    /// ([`tick_labels`]).
+    pub fn tick_labels(&self) -> Vec<String> {
+        let ticks = self.spec().bold;
         if self.log {
-            let v = 10f64.powf(c);
-            if (1e-3..1e4).contains(&v) {
-                trim_number(&format!("{v:.3}"))
-            } else {
-                format!("1e{}", c.round() as i64)
-            }
+            ticks
+                .iter()
+                .map(|c| decade_label(c.round() as i64))
+                .collect()
         } else {
-            trim_number(&format!("{c:.6}"))
+            tick_labels(&ticks)
+        }
+    }
+
+    /// The tick label of a drawing coordinate (one of the labelled ticks; another coordinate
+    /// gets six significant digits).
+    pub fn tick_label(&self, c: f64) -> String {
+        let ticks = self.spec().bold;
+        match ticks.iter().position(|t| *t == c) {
+            Some(i) => self.tick_labels().swap_remove(i),
+            None if self.log => significant(10f64.powf(c), 6),
+            None => significant(c, 6),
         }
     }
 }
@@ -132,19 +146,6 @@ impl Ranged for Ticked {
     }
 }
 
-/// "1.500000" → "1.5", "2.000" → "2", "-0.000" → "0".
-pub fn trim_number(s: &str) -> String {
-    if !s.contains('.') {
-        return s.to_string();
-    }
-    let t = s.trim_end_matches('0').trim_end_matches('.');
-    if t == "-0" {
-        "0".into()
-    } else {
-        t.into()
-    }
-}
-
 /// About `n` round tick values (1, 2, 2.5, 5 × 10^k steps) inside [lo, hi].
 pub fn nice_ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     if hi.is_nan() || lo.is_nan() || hi <= lo || !lo.is_finite() || !hi.is_finite() {
@@ -157,9 +158,10 @@ pub fn nice_ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .map(|m| m * mag)
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * mag);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    (first..=last)
+    // A range end that is a multiple of the step keeps its tick despite rounding (0.7 / 0.1).
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    let mut ticks: Vec<f64> = (first..=last)
         .map(|k| {
             let v = k as f64 * step;
             if v.abs() < 1e-12 * step {
@@ -168,7 +170,10 @@ pub fn nice_ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
                 v
             }
         })
-        .collect()
+        .collect();
+    // Below the spacing of f64 near the range, neighbouring multiples coincide.
+    ticks.dedup();
+    ticks
 }
 
 /// The range of the finite values, padded by 5 % on each side.
@@ -219,8 +224,6 @@ mod tests {
             nice_ticks(0.0, 10.0, 5),
             vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
         );
-        assert_eq!(trim_number("1.500"), "1.5");
-        assert_eq!(trim_number("-0.000"), "0");
         let a = Axis::log("R [GΩ]", (1e-3, 1e3));
         assert_eq!(a.tick_label(-3.0), "0.001");
         assert_eq!(a.tick_label(3.0), "1000");

@@ -3,8 +3,11 @@
 //! renders a figure both as SVG and PNG. Files are written through [`deg_sim::atomic_write`],
 //! so a failed figure leaves no partial file.
 
-pub use crate::axis::{log_range, nice_ticks, padded_range, trim_number, Axis, Ticked};
+pub use crate::axis::{log_range, nice_ticks, padded_range, Axis, Ticked};
+pub use crate::decimate::{column, envelope};
+use crate::legend::{draw_legend, legend_size, GAP};
 pub use crate::lines::{draw_lines, Line, Stroke, COLORS};
+pub use crate::ticks::{decade_label, tick_labels};
 use deg_sim::atomic_write;
 use deg_sim::error::{DrawError, HostError, OutputError};
 use plotters::coord::Shift;
@@ -149,7 +152,14 @@ impl Paint for LineChart {
 
 /// Paints one line chart on `area` (also used for the panels of a multi-panel figure).
 pub fn paint_lines<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &LineChart) -> DrawResult {
-    let mut ctx = cartesian(area, &c.title, &c.x, &c.y, 0)?;
+    // Several lines get a legend beside the plotting area, in a margin kept free for it.
+    let legend = c.lines.len() > 1;
+    let margin = if legend {
+        legend_size(area, &c.lines).0 + 2 * GAP as u32
+    } else {
+        0
+    };
+    let mut ctx = cartesian(area, &c.title, &c.x, &c.y, margin)?;
     if c.zero_line && !c.y.log {
         let (a, b) = c.x.coord_range();
         ctx.draw_series(LineSeries::new(
@@ -159,14 +169,10 @@ pub fn paint_lines<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &LineCh
         .map_err(DrawError::from_backend)?;
     }
     draw_lines(&mut ctx, &c.lines, &c.x, &c.y)?;
-    if c.lines.len() > 1 {
-        ctx.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 13))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(DrawError::from_backend)?;
+    if legend {
+        let (xs, ys) = ctx.plotting_area().get_pixel_range();
+        let base = area.get_base_pixel();
+        draw_legend(area, (xs.end - base.0 + GAP, ys.start - base.1), &c.lines)?;
     }
     Ok(())
 }

@@ -9,9 +9,10 @@
 
 use crate::contour::edges;
 pub use crate::contour::{contour, Segment};
-use crate::figure::{cartesian, nice_ticks, trim_number, Axis, DrawResult, Paint, Ticked};
+use crate::figure::{cartesian, nice_ticks, tick_labels, Axis, DrawResult, Paint, Ticked};
 use crate::palette::{diverging, viridis};
 use deg_sim::error::DrawError;
+use deg_sim::number::derived;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -137,7 +138,11 @@ impl HeatMap {
         (cx, cy): (&[f64], &[f64]),
         (ex, ey): (&[f64], &[f64]),
     ) -> DrawResult {
-        for level in self.contour_levels() {
+        let mut levels = self.contour_levels();
+        levels.sort_by(f64::total_cmp);
+        levels.dedup();
+        let labels = tick_labels(&levels);
+        for (&level, label) in levels.iter().zip(labels) {
             let segs = contour(cx, cy, &self.z, level);
             if segs.is_empty() {
                 continue;
@@ -166,7 +171,7 @@ impl HeatMap {
                 });
             if let Some(p) = near {
                 ctx.draw_series(std::iter::once(Text::new(
-                    trim_number(&format!("{level:.3}")),
+                    label,
                     p,
                     ("sans-serif", 13).into_font().color(&BLACK),
                 )))
@@ -186,20 +191,17 @@ impl HeatMap {
     ) -> DrawResult {
         // Colour bar.
         let label = if clipped {
-            format!(
-                "{} (clipped below {})",
-                self.z_label,
-                trim_number(&format!("{:.3}", range.0))
-            )
+            format!("{} (clipped below {})", self.z_label, derived(range.0))
         } else {
             self.z_label.clone()
         };
+        let scale = Axis::linear("", range);
         let mut bar_ctx = ChartBuilder::on(bar)
             .margin(10)
             .margin_top(40)
             .margin_bottom(55)
             .y_label_area_size(55)
-            .build_cartesian_2d(0.0..1.0, range.0..range.1)
+            .build_cartesian_2d(0.0..1.0, scale.spec())
             .map_err(DrawError::from_backend)?;
         bar_ctx
             .configure_mesh()
@@ -207,7 +209,7 @@ impl HeatMap {
             .disable_x_axis()
             .disable_y_mesh()
             .y_desc(label.as_str())
-            .y_label_formatter(&|v: &f64| trim_number(&format!("{v:.4}")))
+            .y_label_formatter(&|v: &f64| scale.tick_label(*v))
             .label_style(("sans-serif", 13))
             .axis_desc_style(("sans-serif", 14))
             .draw()

@@ -7,8 +7,11 @@
 
 mod axis;
 mod contour;
+mod decimate;
 pub mod figure;
 pub mod heatmap;
+mod legend;
 mod lines;
 mod palette;
 pub mod plot;
+mod ticks;

@@ -1,6 +1,7 @@
 //! The series of a line chart: colours, strokes (the paper's convention: dashed HYP, solid VC,
 //! dotted VE), and how they are drawn into a chart with their legend glyphs.
 
+use crate::decimate::envelope;
 use crate::figure::{Axis, DrawResult};
 use deg_sim::error::DrawError;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
@@ -59,7 +60,8 @@ fn segments(line: &Line, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
-/// Draws lines (and their legend entries) into a chart context.
+/// Draws lines into a chart context; a long series whose x increases is decimated to its
+/// min/max envelope per pixel column of the plotting area ([`envelope`]).
 pub fn draw_lines<'a, DB: DrawingBackend + 'a, X, Y>(
     ctx: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     lines: &[Line],
@@ -70,27 +72,18 @@ where
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
     Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    let columns = ctx.plotting_area().dim_in_pixel().0 as usize;
     for line in lines {
         let color = line.color;
         let style = ShapeStyle::from(&color).stroke_width(2);
-        let mut first = true;
         for seg in segments(line, x, y) {
-            let anno = match line.stroke {
+            let seg = envelope(&seg, columns);
+            match line.stroke {
                 Stroke::Solid => ctx.draw_series(LineSeries::new(seg.clone(), style)),
                 Stroke::Dashed => ctx.draw_series(DashedLineSeries::new(seg.clone(), 8, 5, style)),
                 Stroke::Dotted => ctx.draw_series(DashedLineSeries::new(seg.clone(), 2, 4, style)),
             }
             .map_err(DrawError::from_backend)?;
-            if first {
-                let [a, b, c] = legend_pieces(line.stroke);
-                anno.label(line.label.as_str()).legend(move |(lx, ly)| {
-                    EmptyElement::at((lx, ly))
-                        + PathElement::new(a.clone(), style)
-                        + PathElement::new(b.clone(), style)
-                        + PathElement::new(c.clone(), style)
-                });
-                first = false;
-            }
             if line.markers {
                 ctx.draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))
                     .map_err(DrawError::from_backend)?;
@@ -98,17 +91,4 @@ where
         }
     }
     Ok(())
-}
-
-/// The three dash pieces of a legend glyph (relative to its anchor), by stroke.
-fn legend_pieces(stroke: Stroke) -> [Vec<(i32, i32)>; 3] {
-    match stroke {
-        Stroke::Solid => [vec![(0, 0), (24, 0)], vec![(0, 0)], vec![(0, 0)]],
-        Stroke::Dashed => [vec![(0, 0), (9, 0)], vec![(15, 0), (24, 0)], vec![(0, 0)]],
-        Stroke::Dotted => [
-            vec![(0, 0), (3, 0)],
-            vec![(10, 0), (13, 0)],
-            vec![(20, 0), (23, 0)],
-        ],
-    }
 }

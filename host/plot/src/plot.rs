@@ -5,15 +5,13 @@
 //! Text is rendered by plotters' `ttf` feature (font-kit → fontconfig → DejaVu Sans on Debian);
 //! files are written through [`deg_sim::atomic_write`], so a failed plot leaves no partial file.
 
+use crate::figure::{self, Line, LineChart, Stroke, COLORS};
 use deg_sim::atomic_write;
 use deg_sim::error::{DrawError, HostError, OutputError};
 use deg_sim::record::Sample;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
-
-/// Most points drawn per series in a time-series panel (longer series are decimated).
-pub const MAX_POINTS: usize = 4000;
 
 /// One line of a figure.
 #[derive(Clone, Copy)]
@@ -88,13 +86,6 @@ pub fn check_target(arg: &Path) -> Result<(), HostError> {
 
 type DrawResult = Result<(), DrawError>;
 
-const COLORS: [RGBColor; 4] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-];
-
 /// Draws every figure under `arg`; returns the files written.
 pub fn draw(arg: &Path, figures: &Figures<'_>) -> Result<Vec<PathBuf>, HostError> {
     let mut written = Vec::new();
@@ -155,83 +146,28 @@ fn paint<DB: DrawingBackend>(
     }
 }
 
-fn decimate(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
-    let stride = samples.len().div_ceil(MAX_POINTS).max(1);
-    samples.iter().step_by(stride)
-}
-
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-        if v.is_finite() {
-            (a.min(v), b.max(v))
-        } else {
-            (a, b)
-        }
-    });
-    if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    let pad = if hi > lo {
-        0.05 * (hi - lo)
-    } else {
-        0.5 * lo.abs().max(1e-12)
-    };
-    (lo - pad, hi + pad)
-}
-
-/// A line chart of y(x) for each series, with a legend when there are several.
-#[allow(clippy::too_many_arguments)]
+/// A line chart of y(x) for each series, with a legend beside it when there are several (long
+/// series are decimated to their envelope per pixel column by [`figure::draw_lines`]).
 fn chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    caption: &str,
-    x_label: &str,
-    y_label: &str,
+    (caption, x_label, y_label): (&str, &str, &str),
     series: &[Series<'_>],
     x: &dyn Fn(&Sample) -> f64,
     y: &dyn Fn(&Sample) -> f64,
-    decimated: bool,
 ) -> DrawResult {
-    let pick = |s: &Series<'_>| -> Vec<(f64, f64)> {
-        if decimated {
-            decimate(s.samples).map(|p| (x(p), y(p))).collect()
-        } else {
-            s.samples.iter().map(|p| (x(p), y(p))).collect()
-        }
-    };
-    let lines: Vec<Vec<(f64, f64)>> = series.iter().map(pick).collect();
-    let (x0, x1) = range(lines.iter().flatten().map(|p| p.0));
-    let (y0, y1) = range(lines.iter().flatten().map(|p| p.1));
-    let mut ctx = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 20))
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(DrawError::from_backend)?;
-    ctx.configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 16))
-        .draw()
-        .map_err(DrawError::from_backend)?;
-    for (i, (s, pts)) in series.iter().zip(lines).enumerate() {
-        let color = COLORS[i % COLORS.len()];
-        let style = ShapeStyle::from(&color).stroke_width(if i == 0 { 2 } else { 1 });
-        ctx.draw_series(LineSeries::new(pts, style))
-            .map_err(DrawError::from_backend)?
-            .label(s.label)
-            .legend(move |(lx, ly)| PathElement::new(vec![(lx, ly), (lx + 20, ly)], color));
-    }
-    if series.len() > 1 {
-        ctx.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(DrawError::from_backend)?;
-    }
-    Ok(())
+    let lines = series
+        .iter()
+        .enumerate()
+        .map(|(i, s)| Line {
+            label: s.label.to_string(),
+            points: s.samples.iter().map(|p| (x(p), y(p))).collect(),
+            color: COLORS[i % COLORS.len()],
+            stroke: Stroke::Solid,
+            markers: false,
+        })
+        .collect();
+    let c = LineChart::fitted(caption, x_label, false, y_label, false, lines);
+    figure::paint_lines(area, &c)
 }
 
 fn timeseries<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &Figures<'_>) -> DrawResult {
@@ -241,85 +177,31 @@ fn timeseries<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &Figures<'_>
     let panels = root.split_evenly((5, 1));
     let t = |s: &Sample| s.t;
     let ts = &f.timeseries;
-    chart(
-        &panels[0],
-        "stretch",
-        "t [s]",
-        "λ [–]",
-        ts,
-        &t,
-        &|s| s.stretch,
-        true,
-    )?;
-    chart(
-        &panels[1],
-        "membrane voltage φC",
-        "t [s]",
-        "φC [kV]",
-        ts,
-        &t,
-        &|s| s.phi_c_v * 1e-3,
-        true,
-    )?;
-    chart(
-        &panels[2],
-        "node (load) voltage v_N",
-        "t [s]",
-        "v_N [kV]",
-        ts,
-        &t,
-        &|s| s.node_v * 1e-3,
-        true,
-    )?;
-    chart(
-        &panels[3],
-        "charge",
-        "t [s]",
-        "Q [µC]",
-        ts,
-        &t,
-        &|s| s.charge_c * 1e6,
-        true,
-    )?;
-    chart(
-        &panels[4],
-        "nominal stress",
-        "t [s]",
-        "S1 [kPa]",
-        ts,
-        &t,
-        &|s| s.stress_1_pa * 1e-3,
-        true,
-    )
+    let stretch = ("stretch λ", "t [s]", "λ [–]");
+    chart(&panels[0], stretch, ts, &t, &|s| s.stretch)?;
+    let phi_c = ("membrane voltage φC", "t [s]", "φC [kV]");
+    chart(&panels[1], phi_c, ts, &t, &|s| s.phi_c_v * 1e-3)?;
+    let node = ("node (load) voltage v_N", "t [s]", "v_N [kV]");
+    chart(&panels[2], node, ts, &t, &|s| s.node_v * 1e-3)?;
+    let charge = ("charge Q", "t [s]", "Q [µC]");
+    chart(&panels[3], charge, ts, &t, &|s| s.charge_c * 1e6)?;
+    let stress = ("nominal stress S1", "t [s]", "S1 [kPa]");
+    chart(&panels[4], stress, ts, &t, &|s| s.stress_1_pa * 1e-3)
 }
 
 fn stress_loop<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &Figures<'_>) -> DrawResult {
     let caption = format!("λ–S1 loop, {}", f.cycle_label);
-    chart(
-        root,
-        &caption,
-        "λ [–]",
-        "S1 [kPa]",
-        &f.cycle,
-        &|s| s.stretch,
-        &|s| s.stress_1_pa * 1e-3,
-        false,
-    )
+    let labels = (caption.as_str(), "λ [–]", "S1 [kPa]");
+    let stress = |s: &Sample| s.stress_1_pa * 1e-3;
+    chart(root, labels, &f.cycle, &|s| s.stretch, &stress)
 }
 
 fn charge_loop<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &Figures<'_>) -> DrawResult {
     let caption = format!("Q–(φC + φRs) loop, {}", f.cycle_label);
+    let labels = (caption.as_str(), "φC + φRs [kV]", "Q [µC]");
     let rs = f.rs_ohm;
-    chart(
-        root,
-        &caption,
-        "φC + φRs [kV]",
-        "Q [µC]",
-        &f.cycle,
-        &move |s| (s.phi_c_v + rs * s.i_rs_a) * 1e-3,
-        &|s| s.charge_c * 1e6,
-        false,
-    )
+    let voltage = move |s: &Sample| (s.phi_c_v + rs * s.i_rs_a) * 1e-3;
+    chart(root, labels, &f.cycle, &voltage, &|s| s.charge_c * 1e6)
 }
 
 #[cfg(test)]
