@@ -5,7 +5,7 @@
 
 pub use crate::axis::{log_range, nice_ticks, padded_range, Axis, Ticked};
 pub use crate::decimate::{column, envelope};
-use crate::legend::{draw_legend, legend_size, GAP};
+use crate::legend::{draw_legend, entries, legend_size, GAP};
 pub use crate::lines::{draw_lines, Line, Stroke, COLORS};
 pub use crate::ticks::{decade_label, tick_labels};
 use deg_sim::atomic_write;
@@ -153,7 +153,7 @@ impl Paint for LineChart {
 /// Paints one line chart on `area` (also used for the panels of a multi-panel figure).
 pub fn paint_lines<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &LineChart) -> DrawResult {
     // Several lines get a legend beside the plotting area, in a margin kept free for it.
-    let legend = c.lines.len() > 1;
+    let legend = c.lines.len() > 1 && !entries(&c.lines).is_empty();
     let margin = if legend {
         legend_size(area, &c.lines).0 + 2 * GAP as u32
     } else {

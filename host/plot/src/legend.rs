@@ -1,4 +1,4 @@
-//! The legend of a chart with several lines, drawn outside the plotting area, to its right and
+//! The legend of a chart with several lines (those with a label), drawn outside the plotting area, to its right and
 //! aligned with its top, in a margin the chart reserves for it ([`legend_size`]): data never
 //! lies under it, however the lines fill the plot.
 
@@ -24,6 +24,7 @@ pub fn legend_size<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     lines: &[Line],
 ) -> (u32, u32) {
+    let lines = entries(lines);
     let style = TextStyle::from(FONT.into_font());
     let text = lines
         .iter()
@@ -46,6 +47,7 @@ pub fn draw_legend<DB: DrawingBackend>(
     lines: &[Line],
 ) -> DrawResult {
     let (w, h) = legend_size(area, lines);
+    let lines = entries(lines);
     let (x0, y0) = corner;
     let fail = DrawError::from_backend;
     area.draw(&Rectangle::new(
@@ -76,11 +78,17 @@ pub fn draw_legend<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The lines that have a legend entry (a label).
+pub fn entries(lines: &[Line]) -> Vec<&Line> {
+    lines.iter().filter(|l| !l.label.is_empty()).collect()
+}
+
 /// The dash pieces of a line's glyph (relative to its left end), by stroke.
 fn glyph(stroke: Stroke) -> Vec<Vec<(i32, i32)>> {
     match stroke {
         Stroke::Solid => vec![vec![(0, 0), (GLYPH, 0)]],
         Stroke::Dashed => vec![vec![(0, 0), (9, 0)], vec![(15, 0), (GLYPH, 0)]],
+        Stroke::Points => vec![vec![(GLYPH / 2 - 1, 0), (GLYPH / 2 + 1, 0)]],
         Stroke::Dotted => vec![
             vec![(0, 0), (3, 0)],
             vec![(10, 0), (13, 0)],

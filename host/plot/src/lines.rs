@@ -25,12 +25,14 @@ pub enum Stroke {
     Dashed,
     /// Dotted (the paper's VE).
     Dotted,
+    /// No line: the points only, as markers (measured data).
+    Points,
 }
 
 /// One series of a line chart, in data units.
 #[derive(Clone, Debug)]
 pub struct Line {
-    /// Legend text.
+    /// Legend text (empty: no legend entry).
     pub label: String,
     /// Points (x, y) in data units; non-finite points break the line.
     pub points: Vec<(f64, f64)>,
@@ -82,9 +84,10 @@ where
                 Stroke::Solid => ctx.draw_series(LineSeries::new(seg.clone(), style)),
                 Stroke::Dashed => ctx.draw_series(DashedLineSeries::new(seg.clone(), 8, 5, style)),
                 Stroke::Dotted => ctx.draw_series(DashedLineSeries::new(seg.clone(), 2, 4, style)),
+                Stroke::Points => ctx.draw_series(std::iter::empty::<PathElement<(f64, f64)>>()),
             }
             .map_err(DrawError::from_backend)?;
-            if line.markers {
+            if line.markers || line.stroke == Stroke::Points {
                 ctx.draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))
                     .map_err(DrawError::from_backend)?;
             }

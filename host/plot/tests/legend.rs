@@ -60,7 +60,10 @@ fn data_points(svg: &str) -> Vec<(f64, f64)> {
 fn diagonals() -> Vec<Line> {
     let line = |label: &str, k: usize, f: fn(f64) -> f64| Line {
         label: label.into(),
-        points: (0..=400).map(|i| i as f64 / 400.0).map(|x| (x, f(x))).collect(),
+        points: (0..=400)
+            .map(|i| i as f64 / 400.0)
+            .map(|x| (x, f(x)))
+            .collect(),
         color: COLORS[k],
         stroke: Stroke::Solid,
         markers: false,
@@ -84,12 +87,18 @@ fn assert_off_the_data(svg: &str, legends: usize) {
     let points = data_points(svg);
     assert!(points.len() > 100, "{} data points found", points.len());
     for (x0, y0, x1, y1) in boxes {
-        assert!(x1 > x0 + 30.0 && y1 > y0 + 30.0, "a box that holds three entries");
+        assert!(
+            x1 > x0 + 30.0 && y1 > y0 + 30.0,
+            "a box that holds three entries"
+        );
         let inside = points
             .iter()
             .filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y0 && p.1 <= y1)
             .count();
-        assert_eq!(inside, 0, "data points inside the legend box {x0} {y0} {x1} {y1}");
+        assert_eq!(
+            inside, 0,
+            "data points inside the legend box {x0} {y0} {x1} {y1}"
+        );
     }
 }
 

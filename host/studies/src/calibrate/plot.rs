@@ -6,6 +6,7 @@ use super::mechanical::MechanicalFit;
 use super::permittivity::{eps_r, PermittivityFit};
 use super::report::Staged;
 use super::tensile::{nominal_stress, stretch_at, Tolerance};
+use deg_plot::figure::{Line, LineChart, Paint, Stroke, COLORS};
 use deg_sim::error::{DrawError, HostError, OutputError};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -31,19 +32,7 @@ pub struct Figure {
     pub y_label: String,
     /// The series.
     pub series: Vec<Series>,
-    /// Where the legend goes (out of the data's way).
-    pub legend: SeriesLabelPosition,
 }
-
-/// Line and marker colours, one per series (repeating).
-const COLORS: [RGBColor; 6] = [
-    RGBColor(0, 90, 200),
-    RGBColor(200, 30, 30),
-    RGBColor(0, 140, 60),
-    RGBColor(150, 0, 150),
-    RGBColor(0, 0, 0),
-    RGBColor(200, 120, 0),
-];
 
 const SIZE: (u32, u32) = (900, 600);
 
@@ -89,10 +78,9 @@ pub fn mechanical_figure(fit: &MechanicalFit, data: &TensileData) -> Figure {
             "Uniaxial tension: data (dots) and fit (lines), {} branch(es)",
             fit.branches.len()
         ),
-        x_label: "stretch λ".into(),
+        x_label: "stretch λ [–]".into(),
         y_label: "nominal stress S1 [kPa]".into(),
         series,
-        legend: SeriesLabelPosition::UpperLeft,
     }
 }
 
@@ -118,32 +106,41 @@ pub fn permittivity_figure(fit: &PermittivityFit, data: &PermittivityData) -> Fi
         .collect();
     Figure {
         title: "Relative permittivity at equibiaxial stretch: data (dots) and fit (line)".into(),
-        x_label: "equibiaxial stretch λ".into(),
-        y_label: "relative permittivity ε_r".into(),
+        x_label: "equibiaxial stretch λ [–]".into(),
+        y_label: "relative permittivity ε_r [–]".into(),
         series: vec![Series {
             label: "eq. (32)".into(),
             points,
             curve,
         }],
-        legend: SeriesLabelPosition::UpperRight,
     }
 }
 
-fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.filter(|v| v.is_finite()) {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    if !lo.is_finite() {
-        return 0.0..1.0;
-    }
-    let pad = if hi > lo {
-        0.04 * (hi - lo)
-    } else {
-        0.5 * lo.abs().max(1.0)
-    };
-    (lo - pad)..(hi + pad)
+/// The figure as a deg-plot line chart: per series its data as dots (labelled) and its model
+/// curve as a line of the same colour; the legend goes beside the plot, off the data.
+fn chart(fig: &Figure) -> LineChart {
+    let lines = fig
+        .series
+        .iter()
+        .enumerate()
+        .flat_map(|(i, s)| {
+            let color = COLORS[i % COLORS.len()];
+            let line = |label: &str, points: &[(f64, f64)], stroke| Line {
+                label: label.into(),
+                points: points.to_vec(),
+                color,
+                stroke,
+                markers: false,
+            };
+            [
+                line(&s.label, &s.points, Stroke::Points),
+                line("", &s.curve, Stroke::Solid),
+            ]
+        })
+        .collect();
+    let mut c = LineChart::fitted(&fig.title, &fig.x_label, false, &fig.y_label, false, lines);
+    c.size = SIZE;
+    c
 }
 
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure) -> Result<(), DrawError>
@@ -152,47 +149,7 @@ where
 {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| DrawError::from_backend(e);
     root.fill(&WHITE).map_err(err)?;
-    let all = || {
-        fig.series
-            .iter()
-            .flat_map(|s| s.points.iter().chain(&s.curve))
-    };
-    let xr = range(all().map(|p| p.0));
-    let yr = range(all().map(|p| p.1));
-    let mut chart = ChartBuilder::on(root)
-        .caption(&fig.title, ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(65)
-        .build_cartesian_2d(xr, yr)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(fig.x_label.as_str())
-        .y_desc(fig.y_label.as_str())
-        .draw()
-        .map_err(err)?;
-    for (i, s) in fig.series.iter().enumerate() {
-        let color = COLORS[i % COLORS.len()];
-        chart
-            .draw_series(LineSeries::new(
-                s.curve.iter().copied(),
-                color.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-        chart
-            .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
-            .map_err(err)?;
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(fig.legend.clone())
-        .draw()
-        .map_err(err)?;
+    chart(fig).paint(root)?;
     root.present().map_err(err)?;
     Ok(())
 }

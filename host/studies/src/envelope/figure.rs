@@ -35,9 +35,16 @@ pub fn figure(title: &str, region: &EnvelopeRegion, cycle: Option<(&CyclePath, &
     Panels {
         title: title.to_string(),
         charts: vec![
-            LineChart::fitted("stretch–voltage", "λ [-]", false, "Φ [kV]", false, left),
             LineChart::fitted(
-                "charge–voltage",
+                "stretch–voltage plane",
+                "λ [–]",
+                false,
+                "Φ [kV]",
+                false,
+                left,
+            ),
+            LineChart::fitted(
+                "nominal charge–field plane",
                 "D̃ = Q/L0² [mC/m²]",
                 false,
                 "Ẽ = Φ/H0 [MV/m]",

@@ -116,7 +116,7 @@ fn draw_loops(reg: &Registry, f: f64, id: LoopId, out: &mut Written) -> Result<(
                 "a) mechanical plane",
                 "λ [–]",
                 false,
-                "S [kPa]",
+                "S1 [kPa]",
                 false,
                 mech,
             ),
