@@ -170,23 +170,56 @@ fn chart<DB: DrawingBackend>(
     figure::paint_lines(area, &c)
 }
 
+/// One panel of the time-series figure: what it shows, in which unit.
+#[derive(Clone, Copy)]
+pub struct Panel {
+    /// Caption naming the quantity and its symbol.
+    pub title: &'static str,
+    /// Vertical axis: the symbol and the unit it is drawn in.
+    pub label: &'static str,
+    /// The value drawn, in that unit.
+    pub value: fn(&Sample) -> f64,
+}
+
+/// The panels of the time-series figure, top to bottom (against t in s).
+pub const TIME_SERIES: [Panel; 5] = [
+    Panel {
+        title: "stretch λ",
+        label: "λ [–]",
+        value: |s| s.stretch,
+    },
+    Panel {
+        title: "membrane voltage φC",
+        label: "φC [kV]",
+        value: |s| s.phi_c_v * 1e-3,
+    },
+    Panel {
+        title: "node (load) voltage v_N",
+        label: "v_N [kV]",
+        value: |s| s.node_v * 1e-3,
+    },
+    Panel {
+        title: "charge Q",
+        label: "Q [µC]",
+        value: |s| s.charge_c * 1e6,
+    },
+    Panel {
+        title: "nominal stress S1",
+        label: "S1 [kPa]",
+        value: |s| s.stress_1_pa * 1e-3,
+    },
+];
+
 fn timeseries<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &Figures<'_>) -> DrawResult {
     let root = root
         .titled(&f.title, ("sans-serif", 18))
         .map_err(DrawError::from_backend)?;
-    let panels = root.split_evenly((5, 1));
-    let t = |s: &Sample| s.t;
-    let ts = &f.timeseries;
-    let stretch = ("stretch λ", "t [s]", "λ [–]");
-    chart(&panels[0], stretch, ts, &t, &|s| s.stretch)?;
-    let phi_c = ("membrane voltage φC", "t [s]", "φC [kV]");
-    chart(&panels[1], phi_c, ts, &t, &|s| s.phi_c_v * 1e-3)?;
-    let node = ("node (load) voltage v_N", "t [s]", "v_N [kV]");
-    chart(&panels[2], node, ts, &t, &|s| s.node_v * 1e-3)?;
-    let charge = ("charge Q", "t [s]", "Q [µC]");
-    chart(&panels[3], charge, ts, &t, &|s| s.charge_c * 1e6)?;
-    let stress = ("nominal stress S1", "t [s]", "S1 [kPa]");
-    chart(&panels[4], stress, ts, &t, &|s| s.stress_1_pa * 1e-3)
+    let areas = root.split_evenly((TIME_SERIES.len(), 1));
+    for (area, p) in areas.iter().zip(TIME_SERIES) {
+        let labels = (p.title, "t [s]", p.label);
+        chart(area, labels, &f.timeseries, &|s| s.t, &p.value)?;
+    }
+    Ok(())
 }
 
 fn stress_loop<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, f: &Figures<'_>) -> DrawResult {
