@@ -40,7 +40,7 @@ fn sweep_writes_csv_and_a_heat_map() {
          max_stretch_ratio,window_start_s,window_end_s,engine,error"
     ));
     // x fastest: the second row is f = 1 Hz at 0.1 GΩ.
-    assert!(lines[2].starts_with("1e0,1e8,"), "{}", lines[2]);
+    assert!(lines[2].starts_with("1,1e8,"), "{}", lines[2]);
     for ext in ["svg", "png"] {
         let f = dir.path().join("maps").join(format!("sweep-eta.{ext}"));
         assert!(

@@ -96,3 +96,15 @@ pub fn trimmed(x: f64, places: usize) -> String {
     };
     format!("{mantissa}{exponent}")
 }
+
+/// Values as one CSV row's cells: each by [`number`], separated by commas.
+pub fn row(values: impl IntoIterator<Item = f64>) -> String {
+    let mut out = String::new();
+    for (i, v) in values.into_iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        out.push_str(&number(v));
+    }
+    out
+}

@@ -21,6 +21,7 @@ use deg_sim::choice::Choice;
 use deg_sim::core::Param as Row;
 use deg_sim::error::HostError;
 use deg_sim::failure::{CycleEnvelope, ENVELOPE_KEYS};
+use deg_sim::number::{number, row};
 use deg_sim::progress::Progress;
 use deg_sim::report::CycleMetrics;
 use rayon::prelude::*;
@@ -435,24 +436,20 @@ pub fn csv(points: &[Point], x: &SweepAxis, y: Option<&SweepAxis>) -> String {
     }
     s.push_str(",window_start_s,window_end_s,engine,error\n");
     for p in points {
-        let _ = write!(s, "{:e}", p.x);
+        s.push_str(&number(p.x));
         if let Some(v) = p.y {
-            let _ = write!(s, ",{v:e}");
+            let _ = write!(s, ",{}", number(v));
         }
         match &p.result {
             Ok(r) => {
-                for v in r.metrics.values() {
-                    let _ = write!(s, ",{v:.9e}");
-                }
+                let _ = write!(s, ",{}", row(r.metrics.values()));
                 let engine = match r.engine {
                     Engine::Core => "core",
                     Engine::Reference => "reference",
                 };
-                let _ = write!(s, ",{:.6e}", r.min_stress_pa);
-                for v in r.envelope.values() {
-                    let _ = write!(s, ",{v:.9e}");
-                }
-                let _ = writeln!(s, ",{},{},{engine},", r.window_s.0, r.window_s.1);
+                let _ = write!(s, ",{}", number(r.min_stress_pa));
+                let _ = write!(s, ",{}", row(r.envelope.values()));
+                let _ = writeln!(s, ",{},{engine},", row([r.window_s.0, r.window_s.1]));
             }
             Err(e) => {
                 for _ in 0..deg_sim::report::KEYS.len() + ENVELOPE_KEYS.len() + 4 {

@@ -154,12 +154,12 @@ fn lines(
             let (f, r) = if style.over_f { (x, 1e9) } else { (1.0, x) };
             let _ = writeln!(
                 csv,
-                "{name},{},{loading},{},{},{},{f:e},{r:e},{:e}",
+                "{name},{},{loading},{},{},{},{}",
                 model_name(c.model),
                 c.lambda_o,
                 c.amplitude,
                 diode_name(c.diode),
-                eta / 100.0
+                deg_sim::number::row([f, r, eta / 100.0])
             );
         }
         out.push(Line {

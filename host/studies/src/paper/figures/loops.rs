@@ -8,6 +8,7 @@ use super::Written;
 use deg_plot::figure::{Line, LineChart, Panels, Stroke, COLORS};
 use deg_sim::error::HostError;
 use deg_sim::model::PaperModel;
+use deg_sim::number::row;
 use deg_sim::record::Sample;
 use std::fmt::Write as _;
 
@@ -69,13 +70,16 @@ fn loop_csv(csv: &mut String, ti: f64, cycle: &[Sample], rs: f64) {
     for s in cycle {
         let _ = writeln!(
             csv,
-            "{ti},{},{},{:e},{:e},{:e},{:e}",
-            s.t,
-            s.stretch,
-            s.stress_1_pa,
-            s.charge_c,
-            s.phi_c_v,
-            rs * s.i_rs_a
+            "{}",
+            row([
+                ti,
+                s.t,
+                s.stretch,
+                s.stress_1_pa,
+                s.charge_c,
+                s.phi_c_v,
+                rs * s.i_rs_a
+            ])
         );
     }
 }
@@ -144,8 +148,8 @@ fn draw_dissipation(reg: &Registry, ids: &[RunId], out: &mut Written) -> Result<
         if let Ok(r) = reg.result(i) {
             let _ = writeln!(
                 csv,
-                "{},{:e},{:e}",
-                c.frequency_hz, r.metrics.d_viscous, r.metrics.d_ri
+                "{}",
+                row([c.frequency_hz, r.metrics.d_viscous, r.metrics.d_ri])
             );
             dv.push((c.frequency_hz, r.metrics.d_viscous));
             dri.push((c.frequency_hz, r.metrics.d_ri));

@@ -9,6 +9,7 @@ use deg_plot::heatmap::HeatMap;
 use deg_scenario::settings::{DiodeLaw, Engine};
 use deg_sim::error::HostError;
 use deg_sim::model::PaperModel;
+use deg_sim::number;
 use std::fmt::Write as _;
 
 /// Handles of the maps, their grid and their check points.
@@ -134,8 +135,15 @@ pub fn draw(reg: &Registry, ids: &MapIds, core: &str, out: &mut Written) -> Resu
                         if let Ok(p) = res {
                             let _ = writeln!(
                                 csv,
-                                "{f:e},{r:e},{:e},{:e},{:e},{:e}",
-                                p.metrics.eta, p.metrics.delta_e, p.metrics.w_mech, p.metrics.e_in
+                                "{}",
+                                number::row([
+                                    f,
+                                    r,
+                                    p.metrics.eta,
+                                    p.metrics.delta_e,
+                                    p.metrics.w_mech,
+                                    p.metrics.e_in
+                                ])
                             );
                         }
                         res.map_or(f64::NAN, |p| 100.0 * p.metrics.eta)
@@ -174,11 +182,9 @@ pub fn write_check(reg: &Registry, ids: &MapIds, out: &mut Written) -> Result<()
     for (m, a, f, r, c, rf) in core_check(reg, ids) {
         let _ = writeln!(
             csv,
-            "{},{a},{f:e},{r:e},{:e},{:e},{:.6}",
+            "{},{}",
             model_name(m),
-            c / 100.0,
-            rf / 100.0,
-            c - rf
+            number::row([a, f, r, c / 100.0, rf / 100.0, c - rf])
         );
     }
     out.data("core-check.csv", &csv)
