@@ -37,7 +37,9 @@ pub struct Figures<'a> {
 }
 
 /// Where the files go: `DIR/NAME.ext` for a directory (an existing one, or a path ending in
-/// `/`, which is created), `PREFIX-NAME.ext` otherwise.
+/// `/`, which is created), `PREFIX-NAME.ext` otherwise; a prefix ending in `.svg` or `.png`
+/// loses that extension (`fig.png` gives `fig-timeseries.svg`, …), any other dot stays in the
+/// prefix, so each figure gets its own pair of names.
 pub fn target_paths(arg: &Path, name: &str) -> Result<(PathBuf, PathBuf), HostError> {
     let text = arg.to_string_lossy();
     let base = if arg.is_dir() || text.ends_with('/') {
@@ -50,9 +52,21 @@ pub fn target_paths(arg: &Path, name: &str) -> Result<(PathBuf, PathBuf), HostEr
         let file = arg
             .file_name()
             .map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-        arg.with_file_name(format!("{file}-{name}"))
+        let lower = file.to_ascii_lowercase();
+        let prefix = if lower.ends_with(".svg") || lower.ends_with(".png") {
+            &file[..file.len() - 4]
+        } else {
+            file.as_str()
+        };
+        arg.with_file_name(format!("{prefix}-{name}"))
     };
-    Ok((base.with_extension("svg"), base.with_extension("png")))
+    // Appended, not `with_extension`: a dot in the prefix is not an extension.
+    let with = |ext: &str| {
+        let mut p = base.clone().into_os_string();
+        p.push(ext);
+        PathBuf::from(p)
+    };
+    Ok((with(".svg"), with(".png")))
 }
 
 /// Checks, before a long run, that the figures can be written under `arg` (as
