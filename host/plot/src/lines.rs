@@ -1,0 +1,97 @@
+//! The series of a line chart: colours, strokes (the paper's convention: dashed HYP, solid VC,
+//! dotted VE), and how they are drawn into a chart with their legend glyphs.
+
+use crate::decimate::envelope;
+use crate::figure::{Axis, DrawResult};
+use deg_sim::error::DrawError;
+use plotters::coord::ranged1d::{Ranged, ValueFormatter};
+use plotters::prelude::*;
+
+/// The paper's palette (matplotlib's tab10, first five).
+pub const COLORS: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+];
+
+/// How a line is stroked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stroke {
+    /// Continuous (the paper's VC).
+    Solid,
+    /// Dashed (the paper's HYP).
+    Dashed,
+    /// Dotted (the paper's VE).
+    Dotted,
+    /// No line: the points only, as markers (measured data).
+    Points,
+}
+
+/// One series of a line chart, in data units.
+#[derive(Clone, Debug)]
+pub struct Line {
+    /// Legend text (empty: no legend entry).
+    pub label: String,
+    /// Points (x, y) in data units; non-finite points break the line.
+    pub points: Vec<(f64, f64)>,
+    /// Colour.
+    pub color: RGBColor,
+    /// Stroke pattern.
+    pub stroke: Stroke,
+    /// Draw a small circle at every point too.
+    pub markers: bool,
+}
+
+/// The pieces of a line between non-finite points, in drawing coordinates.
+fn segments(line: &Line, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
+    let mut out = vec![];
+    let mut current = vec![];
+    for &(a, b) in &line.points {
+        let p = (x.to_coord(a), y.to_coord(b));
+        if p.0.is_finite() && p.1.is_finite() {
+            current.push(p);
+        } else if !current.is_empty() {
+            out.push(std::mem::take(&mut current));
+        }
+    }
+    if !current.is_empty() {
+        out.push(current);
+    }
+    out
+}
+
+/// Draws lines into a chart context; a long series whose x increases is decimated to its
+/// min/max envelope per pixel column of the plotting area ([`envelope`]).
+pub fn draw_lines<'a, DB: DrawingBackend + 'a, X, Y>(
+    ctx: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    lines: &[Line],
+    x: &Axis,
+    y: &Axis,
+) -> DrawResult
+where
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let columns = ctx.plotting_area().dim_in_pixel().0 as usize;
+    for line in lines {
+        let color = line.color;
+        let style = ShapeStyle::from(&color).stroke_width(2);
+        for seg in segments(line, x, y) {
+            let seg = envelope(&seg, columns);
+            match line.stroke {
+                Stroke::Solid => ctx.draw_series(LineSeries::new(seg.clone(), style)),
+                Stroke::Dashed => ctx.draw_series(DashedLineSeries::new(seg.clone(), 8, 5, style)),
+                Stroke::Dotted => ctx.draw_series(DashedLineSeries::new(seg.clone(), 2, 4, style)),
+                Stroke::Points => ctx.draw_series(std::iter::empty::<PathElement<(f64, f64)>>()),
+            }
+            .map_err(DrawError::from_backend)?;
+            if line.markers || line.stroke == Stroke::Points {
+                ctx.draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(DrawError::from_backend)?;
+            }
+        }
+    }
+    Ok(())
+}
