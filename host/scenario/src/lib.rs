@@ -8,6 +8,7 @@
 
 pub mod case;
 mod composed;
+mod csv_lines;
 pub mod presets;
 pub mod registry;
 pub mod scenario;
@@ -15,4 +16,5 @@ pub mod scenario_file;
 pub mod settings;
 pub mod si;
 pub mod trace;
+mod trace_rows;
 pub mod waves;

@@ -10,8 +10,13 @@
 //! samples it at its fixed step, the reference integrates it. Time is measured from the first
 //! row (a trace whose first time is t0 runs as if it started at 0).
 
-use deg_sim::error::{number, HostError};
-use deg_sim::signal::{Pchip, TraceExcitation};
+use crate::csv_lines::read_error;
+pub use crate::csv_lines::Lines;
+use crate::trace_rows::Rows;
+use deg_sim::error::HostError;
+#[allow(unused_imports)] // for the docs' links
+use deg_sim::signal::Pchip;
+use deg_sim::signal::TraceExcitation;
 use std::path::{Path, PathBuf};
 
 /// What a trace's values must satisfy.
@@ -130,10 +135,10 @@ pub fn parse(
 }
 
 /// The columns of a trace, by index in its header.
-struct Columns {
-    time: usize,
-    stretch: usize,
-    battery: Option<usize>,
+pub(crate) struct Columns {
+    pub(crate) time: usize,
+    pub(crate) stretch: usize,
+    pub(crate) battery: Option<usize>,
 }
 
 impl Columns {
@@ -186,250 +191,6 @@ impl Columns {
             battery,
         };
         Ok((columns, warnings))
-    }
-}
-
-/// The rows read so far, in file time.
-#[derive(Default)]
-struct Rows {
-    time: Vec<f64>,
-    stretch: Vec<f64>,
-    battery: Vec<f64>,
-}
-
-impl Rows {
-    /// Checks one record and appends it; the error is the message for its line.
-    fn push(
-        &mut self,
-        record: &csv::StringRecord,
-        columns: &Columns,
-        limits: &TraceLimits,
-    ) -> Result<(), String> {
-        let value = |col: usize, name: &str, unit: &str| -> Result<f64, String> {
-            let raw = &record[col];
-            let text = shown(raw);
-            let v: f64 = raw.parse().map_err(|_| {
-                format!("column `{name}`: `{text}` is not a number (expected {unit})")
-            })?;
-            if v.is_finite() {
-                Ok(v)
-            } else {
-                Err(format!(
-                    "column `{name}`: `{text}` is not finite (expected {unit})"
-                ))
-            }
-        };
-        let t = value(columns.time, "time_s", "a time in s")?;
-        self.check_time(t)?;
-        let l = value(columns.stretch, "stretch", "a stretch λ > 0")?;
-        check_stretch(l, limits)?;
-        steep(&self.time, &self.stretch, t, l, "stretch", "")?;
-        if let Some(col) = columns.battery {
-            let b = value(col, "battery_v", "a voltage in V")?;
-            if b.abs() > limits.battery_max_v {
-                return Err(format!(
-                    "column `battery_v`: |{}| V exceeds options.battery_max_v = {} V (flag --battery-max)",
-                    number(b),
-                    limits.battery_max_v
-                ));
-            }
-            steep(&self.time, &self.battery, t, b, "battery_v", " V")?;
-            self.battery.push(b);
-        }
-        self.time.push(t);
-        self.stretch.push(l);
-        Ok(())
-    }
-
-    /// Time must increase strictly, also once the first time is subtracted.
-    fn check_time(&self, t: f64) -> Result<(), String> {
-        let Some(&prev) = self.time.last() else {
-            return Ok(());
-        };
-        if t <= prev {
-            return Err(format!(
-                "column `time_s`: {} s is not after the previous row's {} s \
-                 (time must increase strictly)",
-                number(t),
-                number(prev)
-            ));
-        }
-        // Times are measured from the first row: the difference must still increase.
-        let t0 = self.time[0];
-        if t - t0 <= prev - t0 || !(t - t0).is_finite() {
-            return Err(format!(
-                "column `time_s`: {t:e} s cannot be told from the previous row's {prev:e} \
-                 s once the first time {t0:e} s is subtracted (expected times whose \
-                 span and steps are representable: rescale the time column)"
-            ));
-        }
-        Ok(())
-    }
-
-    /// The trace: times shifted to start at 0, the interpolants of stretch and battery.
-    fn into_trace(
-        self,
-        path: &Path,
-        has_battery: bool,
-        ramp: (f64, f64),
-        warnings: Vec<String>,
-    ) -> Trace {
-        let t0 = self.time[0];
-        let span_s = self.time[self.time.len() - 1] - t0;
-        let shifted: Vec<f64> = self.time.iter().map(|t| t - t0).collect();
-        let rows = shifted.len();
-        let excitation = TraceExcitation {
-            stretch: Pchip::new(shifted.clone(), self.stretch),
-            battery: has_battery.then(|| Pchip::new(shifted, self.battery)),
-            ramp,
-        };
-        Trace {
-            path: path.to_path_buf(),
-            excitation,
-            rows,
-            time_offset_s: t0,
-            span_s,
-            warnings,
-        }
-    }
-}
-
-/// A stretch must be positive and within the core's limits.
-fn check_stretch(l: f64, limits: &TraceLimits) -> Result<(), String> {
-    if l <= 0.0 {
-        return Err(format!(
-            "column `stretch`: {} is not > 0 (a stretch is positive)",
-            number(l)
-        ));
-    }
-    if l < limits.stretch_min || l > limits.stretch_max {
-        return Err(format!(
-            "column `stretch`: {} is outside the core's limits [{}, {}] \
-             (options.stretch_min/stretch_max, flags --stretch-min/--stretch-max)",
-            number(l),
-            limits.stretch_min,
-            limits.stretch_max
-        ));
-    }
-    Ok(())
-}
-
-/// The largest rate of change between two rows (far beyond anything physical; the
-/// interpolant's arithmetic stays finite below it).
-const MAX_RATE: f64 = 1e300;
-
-/// The rate of change between the previous row and this one must be finite (a step of a
-/// few ulps between two times whose values differ overflows the interpolant's slopes).
-fn steep(
-    time: &[f64],
-    values: &[f64],
-    t: f64,
-    v: f64,
-    name: &str,
-    unit: &str,
-) -> Result<(), String> {
-    let (Some(&t0), Some(&t_prev), Some(&v_prev)) = (time.first(), time.last(), values.last())
-    else {
-        return Ok(());
-    };
-    let h = (t - t0) - (t_prev - t0); // the step the interpolant sees
-    let rate = (v - v_prev) / h;
-    // The interpolant's slopes and derivative are small multiples of this rate.
-    if rate.abs() <= MAX_RATE {
-        Ok(())
-    } else {
-        Err(format!(
-            "column `{name}`: the change from {}{unit} to {}{unit} in {h:e} s since \
-             the previous row is too steep to interpolate (expected a rate of change below \
-             {MAX_RATE:e}{unit} per s)",
-            number(v_prev),
-            number(v)
-        ))
-    }
-}
-
-/// The physical (1-based) line of each record of a CSV text. The csv crate's own line numbers
-/// are those of where reading the record began, which lags behind after blank lines, comment
-/// lines and CRLF line ends; its byte offsets are right up to the skipped bytes, which this
-/// skips again (line ends, blank lines, `#` comment lines if the reader takes comments, and a
-/// leading byte-order mark).
-pub struct Lines<'a> {
-    bytes: &'a [u8],
-    comments: bool,
-    /// A byte offset at a line start and its line.
-    at: usize,
-    line: usize,
-}
-
-impl<'a> Lines<'a> {
-    /// Lines of `bytes`; `comments`: the reader skips lines starting with `#`.
-    pub fn new(bytes: &'a [u8], comments: bool) -> Self {
-        Lines {
-            bytes,
-            comments,
-            at: 0,
-            line: 1,
-        }
-    }
-
-    /// The line of the record (or error) whose reading began at `position`.
-    pub fn of(&mut self, position: Option<&csv::Position>) -> usize {
-        let Some(p) = position else { return self.line };
-        let b = self.bytes;
-        let mut i = usize::try_from(p.byte()).unwrap_or(usize::MAX).min(b.len());
-        if i < 3 && b.starts_with(b"\xef\xbb\xbf") {
-            i = 3;
-        }
-        loop {
-            let line_start =
-                i == 0 || i == 3 && b.starts_with(b"\xef\xbb\xbf") || b[i - 1] == b'\n';
-            match b.get(i) {
-                Some(b'\r' | b'\n') => i += 1,
-                Some(b'#') if self.comments && line_start => {
-                    i = b[i..]
-                        .iter()
-                        .position(|&c| c == b'\n')
-                        .map_or(b.len(), |n| i + n + 1);
-                }
-                _ => break,
-            }
-        }
-        if i < self.at {
-            (self.at, self.line) = (0, 1);
-        }
-        self.line += b[self.at..i].iter().filter(|&&c| c == b'\n').count();
-        self.at = i;
-        self.line
-    }
-}
-
-/// A field as it is quoted in an error: control characters escaped, at most 40 characters.
-fn shown(text: &str) -> String {
-    let escaped: String = text.escape_debug().collect();
-    match escaped.char_indices().nth(40) {
-        Some((i, _)) => format!("{}…", &escaped[..i]),
-        None => escaped,
-    }
-}
-
-/// What a CSV reading error means, naming the column when known.
-fn read_error(e: &csv::Error, header: &csv::StringRecord) -> String {
-    match e.kind() {
-        csv::ErrorKind::Utf8 { err, .. } => {
-            let field = err.field();
-            match header.get(field) {
-                Some(name) => format!(
-                    "column `{}`: invalid UTF-8 (expected a text file in UTF-8)",
-                    shown(name)
-                ),
-                None => format!(
-                    "field {}: invalid UTF-8 (expected a text file in UTF-8)",
-                    field + 1
-                ),
-            }
-        }
-        csv::ErrorKind::Io(io) => format!("cannot read: {io}"),
-        _ => format!("unreadable row: {e}"),
     }
 }
 
