@@ -2,12 +2,11 @@
 //! settings, from the merged [`Settings`] layers. Every value is checked here, against the
 //! core's own ranges, and a bad one is reported at its origin (flag or file:line:column).
 
-use crate::composed::{branches, permittivity};
-use crate::registry::{RunField, Setting};
-use crate::settings::{Engine, Origin, Precision, Published, Settings, Sourced, Value};
-#[allow(unused_imports)] // for the docs' links
-use deg_core::Params;
-use deg_core::{Choice, PaperModel, ParamError, ParamField};
+use crate::registry::RunField;
+use crate::scenario_drive::{drive, engine, time_step};
+use crate::scenario_model::model_spec;
+use crate::settings::{Engine, Origin, Precision, Published, Settings, Sourced};
+use deg_core::{Choice, PaperModel, ParamField};
 use deg_sim::error::HostError;
 use deg_sim::model::ModelSpec;
 use deg_sim::signal::CosineExcitation;
@@ -97,7 +96,7 @@ impl Scenario {
     }
 }
 
-fn or<T: Clone>(slot: &Option<Sourced<T>>, default: T) -> Sourced<T> {
+pub(crate) fn or<T: Clone>(slot: &Option<Sourced<T>>, default: T) -> Sourced<T> {
     slot.clone()
         .unwrap_or_else(|| Sourced::new(default, Origin::Default))
 }
@@ -108,7 +107,7 @@ fn choice_or<E: Choice>(s: &Settings, field: ParamField, default: E) -> Sourced<
 }
 
 /// A real drive or run setting, or its row's default.
-fn run_real(s: &Settings, field: RunField) -> Sourced<f64> {
+pub(crate) fn run_real(s: &Settings, field: RunField) -> Sourced<f64> {
     let default = match field.param().kind {
         deg_core::Kind::Real { default, .. } => default.first().copied(),
         _ => None,
@@ -116,7 +115,7 @@ fn run_real(s: &Settings, field: RunField) -> Sourced<f64> {
     or(&s.real(field), default.unwrap_or(f64::NAN))
 }
 
-fn require(
+pub(crate) fn require(
     v: &Sourced<f64>,
     key: &str,
     ok: impl Fn(f64) -> bool,
@@ -133,14 +132,14 @@ fn require(
 }
 
 /// `v` checked against the range of its row in [`RUN_PARAMS`](crate::registry::RUN_PARAMS).
-fn require_run(v: &Sourced<f64>, field: RunField) -> Result<f64, HostError> {
+pub(crate) fn require_run(v: &Sourced<f64>, field: RunField) -> Result<f64, HostError> {
     let p = field.param();
     let range = p.range().copied().unwrap_or(deg_core::Range::FINITE);
     require(v, p.key, |x| range.contains(x), range.expected)
 }
 
 /// The origin of the highest layer among `origins` (the first of equals; the default if none).
-fn highest(origins: &[Option<&Origin>]) -> Origin {
+pub(crate) fn highest(origins: &[Option<&Origin>]) -> Origin {
     let mut best: Option<&Origin> = None;
     for o in origins.iter().flatten() {
         if best.is_none_or(|b| o.rank() > b.rank()) {
@@ -151,14 +150,16 @@ fn highest(origins: &[Option<&Origin>]) -> Origin {
 }
 
 /// Which of two exclusive settings wins.
-enum Either<A, B> {
+pub(crate) enum Either<A, B> {
+    /// The first.
     First(Sourced<A>),
+    /// The second.
     Second(Sourced<B>),
 }
 
 /// The higher-ranked of two settings that exclude each other; an error if both are set in
 /// the same layer.
-fn pick<A, B>(
+pub(crate) fn pick<A, B>(
     a: Option<Sourced<A>>,
     b: Option<Sourced<B>>,
     names: (&str, &str),
@@ -216,240 +217,12 @@ pub fn resolve(s: &Settings, kind: DriveKind) -> Result<Scenario, HostError> {
     })
 }
 
-/// The settings the host combines by its own rules rather than one field each: the base
-/// model (it picks the constructor), the branch lists (their lengths set the branch count) and
-/// the permittivity law with its coefficients (which exclude each other).
-const COMPOSED: [ParamField; 7] = [
-    ParamField::Model,
-    ParamField::BranchBeta,
-    ParamField::BranchGammaDot,
-    ParamField::PermittivityLaw,
-    ParamField::PermittivityRelative,
-    ParamField::PermittivityA,
-    ParamField::PermittivityAlpha,
-];
-
-/// The model: the base model's, with every other setting of the model's registry applied to
-/// its field ([`Params::set_real`], [`Params::set_choice`]), then checked by the core.
-fn model_spec(s: &Settings, model: PaperModel) -> Result<ModelSpec, HostError> {
-    let mut spec = ModelSpec::paper(model);
-    let mut bare = spec.bare();
-    for (setting, v) in s.iter() {
-        let Setting::Model(field) = setting else {
-            continue;
-        };
-        if COMPOSED.contains(&field) {
-            continue;
-        }
-        let applied = match &v.value {
-            Value::Real(x) => bare.set_real(field, 0, *x),
-            Value::List(list) => list
-                .iter()
-                .enumerate()
-                .try_for_each(|(i, x)| bare.set_real(field, i, *x)),
-            Value::Choice(name) => bare.set_choice(field, name),
-            Value::Count(n) => bare.set_real(field, 0, f64::from(*n)),
-        };
-        applied.map_err(|e| v.origin.error(format!("{}: {e}", setting.key())))?;
-    }
-    spec.set_bare(&bare);
-    spec.branches = branches(s, &spec.branches)?;
-    spec.permittivity = permittivity(s, spec.permittivity)?;
-    validate_with_core(&spec, s)?;
-    Ok(spec)
-}
-
-/// The cosine drive, checked (for a trace, its battery voltage and ramp).
-fn drive(s: &Settings, kind: DriveKind, spec: &ModelSpec) -> Result<CosineExcitation, HostError> {
-    let (mean, amplitude) = stretch(s, kind, spec)?;
-    let frequency_hz = require_run(&run_real(s, RunField::Frequency), RunField::Frequency)?;
-    let battery_v = battery(s, spec)?;
-    let ramp_s = match s.real(RunField::Ramp) {
-        Some(r) => require_run(&r, RunField::Ramp)?,
-        None => 0.5 / frequency_hz,
-    };
-    Ok(CosineExcitation {
-        mean,
-        amplitude,
-        frequency_hz,
-        battery_v,
-        ramp_s,
-    })
-}
-
-/// λo and Λ, checked against their ranges and (for the cosine) the accepted stretch range.
-fn stretch(s: &Settings, kind: DriveKind, spec: &ModelSpec) -> Result<(f64, f64), HostError> {
-    let lambda_o = run_real(s, RunField::LambdaO);
-    let amplitude = run_real(s, RunField::Amplitude);
-    if kind == DriveKind::Trace {
-        // The trace gives λ(t): a cosine's mean and amplitude on the command line would be
-        // silently ignored.
-        for field in [RunField::LambdaO, RunField::Amplitude] {
-            if let Some(Origin::Flag(name)) = s.origin(field) {
-                return Err(HostError::Usage(format!(
-                    "{name}: does not apply to a trace (the trace gives the stretch; of the \
-                     drive flags only --battery, --ramp and --frequency, for the ramp's \
-                     default T/2, apply)"
-                )));
-            }
-        }
-    }
-    let mean = require_run(&lambda_o, RunField::LambdaO)?;
-    let amp = require_run(&amplitude, RunField::Amplitude)?;
-    let (lo, hi) = (spec.options.stretch_min, spec.options.stretch_max);
-    if kind == DriveKind::Cosine && (mean - amp < lo || mean + amp > hi) {
-        // Blame the value given last (highest layer): the drive's, or a limit's.
-        let culprit = highest(&[
-            Some(&amplitude.origin),
-            Some(&lambda_o.origin),
-            s.origin(ParamField::StretchMin),
-            s.origin(ParamField::StretchMax),
-        ]);
-        return Err(culprit.error(format!(
-            "the stretch λo ± Λ = {} ± {} leaves the accepted range [{lo}, {hi}] \
-             (options.stretch_min/stretch_max)",
-            deg_sim::error::number(mean),
-            deg_sim::error::number(amp)
-        )));
-    }
-    Ok((mean, amp))
-}
-
-/// φo, within ±options.battery_max_v (blaming the limit when it was given later).
-fn battery(s: &Settings, spec: &ModelSpec) -> Result<f64, HostError> {
-    let mut battery = run_real(s, RunField::Battery);
-    let bmax = spec.options.battery_max_v;
-    if let Some(limit) = s.origin(ParamField::BatteryMax) {
-        if battery.value.abs() > bmax && limit.rank() > battery.origin.rank() {
-            battery.origin = limit.clone(); // the limit, given later, is the culprit
-        }
-    }
-    require(
-        &battery,
-        "drive.battery_v",
-        |x| x.abs() <= bmax,
-        &format!("|φo| <= options.battery_max_v = {bmax} V (--battery-max)"),
-    )
-}
-
-/// The core's time step and the steps per cycle it came from, if it did; within
-/// options.dt_max_s.
-fn time_step(
-    s: &Settings,
-    kind: DriveKind,
-    frequency: f64,
-    spec: &ModelSpec,
-) -> Result<(f64, Option<u32>), HostError> {
-    let dt_choice = pick(
-        s.real(RunField::Dt),
-        s.count(RunField::StepsPerCycle),
-        ("dt_s (--dt)", "steps_per_cycle"),
-    )?;
-    let (dt_s, steps_per_cycle) =
-        match (dt_choice, kind) {
-            (Some(Either::First(dt)), _) => (require_run(&dt, RunField::Dt)?, None),
-            (Some(Either::Second(n)), DriveKind::Cosine) => {
-                if n.value < 2 {
-                    return Err(n.origin.error(format!(
-                        "run.steps_per_cycle = {}: expected at least 2",
-                        n.value
-                    )));
-                }
-                (1.0 / (frequency * f64::from(n.value)), Some(n.value))
-            }
-            (Some(Either::Second(n)), DriveKind::Trace) => return Err(n.origin.error(
-                "steps per cycle need the cosine drive; give the time step dt_s (--dt) for a trace",
-            )),
-            (None, DriveKind::Cosine) => (
-                1.0 / (frequency * f64::from(DEFAULT_STEPS_PER_CYCLE)),
-                Some(DEFAULT_STEPS_PER_CYCLE),
-            ),
-            (None, DriveKind::Trace) => (DEFAULT_TRACE_DT_S, None),
-        };
-    if dt_s > spec.options.dt_max_s {
-        let origin = highest(&[
-            s.origin(RunField::Dt),
-            s.origin(RunField::StepsPerCycle),
-            // dt = 1/(f·N) for the cosine drive
-            s.origin(RunField::Frequency)
-                .filter(|_| kind == DriveKind::Cosine),
-            s.origin(ParamField::DtMax),
-        ]);
-        return Err(origin.error(format!(
-            "time step {} s exceeds options.dt_max_s = {} s (raise --dt-max or shorten the step)",
-            deg_sim::error::number(dt_s),
-            spec.options.dt_max_s
-        )));
-    }
-    Ok((dt_s, steps_per_cycle))
-}
-
-/// The engine and the core's precision (the reference solver is f64 only).
-fn engine(s: &Settings) -> Result<(Engine, Precision), HostError> {
-    let engine = or(&s.choice(RunField::Engine), Engine::Core);
-    let precision = or(&s.choice(RunField::Precision), Precision::F64);
-    if engine.value == Engine::Reference && precision.value == Precision::F32 {
-        // Only the core has a precision: the reference solver is f64.
-        let origin = if engine.origin.rank() > precision.origin.rank() {
-            &engine.origin
-        } else {
-            &precision.origin
-        };
-        return Err(origin.error(
-            "the reference solver (run.engine = reference, --engine reference) computes in f64 \
-             only; run.precision = f32 (--precision f32) applies to the core: drop one of them",
-        ));
-    }
-    Ok((engine.value, precision.value))
-}
-
-/// Runs the core's own parameter checks and reports a failure at the setting it came from.
-fn validate_with_core(spec: &ModelSpec, s: &Settings) -> Result<(), HostError> {
-    spec.bare().validate().map_err(|e| at_setting(e, s))?;
-    for b in &spec.branches {
-        deg_core::Material::<f64, 1> {
-            shear_modulus_pa: spec.shear_modulus_pa,
-            branches: [*b],
-        }
-        .validate()
-        .map_err(|e| at_setting(e, s))?;
-    }
-    Ok(())
-}
-
-/// Where the setting behind `field` was given: its own slot, else the choice its value came
-/// from (the permittivity law, the base model), else the built-in default.
-fn setting_origin(field: ParamField, s: &Settings) -> Origin {
-    use ParamField as F;
-    let given = |f: ParamField| s.origin(f).cloned();
-    let model = || given(F::Model);
-    let law = || given(F::PermittivityLaw).or_else(model);
-    let origin = match field {
-        F::BranchBeta | F::BranchGammaDot => given(field).or_else(model),
-        F::PermittivityRelative | F::PermittivityA | F::PermittivityAlpha => {
-            given(field).or_else(law)
-        }
-        F::PermittivityLaw => law(),
-        // Every other field is its own setting; the initial state is never given (the host
-        // starts from the relaxed state), so it reports at the default.
-        _ => given(field),
-    };
-    origin.unwrap_or(Origin::Default)
-}
-
-fn at_setting(e: ParamError, s: &Settings) -> HostError {
-    setting_origin(e.field, s).error(format!(
-        "{} = {}: expected {}",
-        e.name(),
-        deg_sim::error::number(e.value),
-        e.expected
-    ))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    use crate::registry::Setting;
+    use crate::settings::Value;
     use deg_core::{DiodeLaw, ParamField as F, Permittivity};
 
     fn flag(field: impl Into<Setting>, v: impl Into<Value>, name: &'static str) -> Settings {
