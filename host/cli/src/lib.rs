@@ -70,6 +70,11 @@ pub struct Cli {
     /// names of the plot files written.
     #[arg(short, long, global = true)]
     pub quiet: bool,
+    /// Run a request past the work limit (10^9 core steps) or below the resolution floor (20
+    /// steps per cycle), which are otherwise refused before any work (docs/cli.md, "Limits
+    /// before work"). Input size limits stay.
+    #[arg(long, global = true)]
+    pub force: bool,
     /// The subcommand.
     #[command(subcommand)]
     pub command: Command,
@@ -133,6 +138,7 @@ pub enum Format {
 pub fn main() -> i32 {
     let cli = Cli::parse();
     QUIET.store(cli.quiet, Ordering::Relaxed);
+    deg_scenario::preflight::set_force(cli.force);
     match execute(&cli.command) {
         Ok(()) => 0,
         Err(e) => {

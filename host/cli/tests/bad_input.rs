@@ -364,7 +364,7 @@ fn trace_longer_than_the_step_limit() {
         dir.path(),
         &["replay", "t.csv", "--out", "out.csv"],
         2,
-        &["deg: usage error: the run (1e300 s at dt = 0.001 s) would take 1.000e303 steps, more than the 1e10 allowed"],
+        &["deg: usage error: the run (1e300 s at dt = 0.001 s) would take 1e303 core steps, more than the 1e12 any run may take, even with --force"],
         &["t.csv"],
     );
 }
@@ -735,7 +735,7 @@ fn flags_branch_lists_of_different_lengths() {
 fn flags_duration_beyond_the_step_limit() {
     bad_flags(
         &["cycle", "--duration", "1e300"],
-        &["deg: usage error: the run (1e300 s at dt = 0.001 s) would take 1.000e303 steps, more than the 1e10 allowed"],
+        &["deg: usage error: the run (1e300 s at dt = 0.001 s) would take 1e303 core steps, more than the 1e12 any run may take, even with --force"],
     );
 }
 
@@ -743,7 +743,7 @@ fn flags_duration_beyond_the_step_limit() {
 fn flags_window_start_beyond_the_step_limit() {
     bad_flags(
         &["cycle", "--window-start", "1e300"],
-        &["deg: usage error: the run (1e300 s at dt = 0.001 s) would take 1.000e303 steps"],
+        &["deg: usage error: the run (1e300 s at dt = 0.001 s) would take 1e303 core steps"],
     );
 }
 

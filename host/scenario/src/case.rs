@@ -1,6 +1,7 @@
 //! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
+use crate::preflight::{check_work, rounded, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
@@ -10,10 +11,6 @@ use deg_sim::progress::Progress;
 use deg_sim::signal::{CosineExcitation, Excitation};
 use deg_sim::simulation::{self, Grid, Outcome, Request, StepRange};
 use std::path::Path;
-
-/// The most steps a run may take: 10^10, about 20 minutes of the core at 130 ns per step (a
-/// longer run is almost certainly a typo in --duration or --dt, or a trace in the wrong unit).
-pub const MAX_STEPS: u64 = 10_000_000_000;
 
 /// What drives a case, λ(t) and φo(t): one of the ways they can be given.
 #[derive(Clone, Debug, PartialEq)]
@@ -115,7 +112,7 @@ impl Case {
             return None;
         }
         let dt = self.dt_s();
-        // Saturating conversions: a huge window is caught by `steps` (MAX_STEPS).
+        // Saturating conversions: a huge window is caught by `steps` (the work limit).
         let start = (self.scenario.window_start_s / dt).round() as u64;
         let len = ((self.scenario.period_s() / dt).round() as u64).max(1);
         Some(StepRange {
@@ -124,7 +121,8 @@ impl Case {
         })
     }
 
-    /// The number of steps of the run (at least 1, at most [`MAX_STEPS`]).
+    /// The number of steps of the run: at least 1, within the work limit of one run
+    /// ([`check_work`]: 10⁹ steps unless `--force`).
     pub fn steps(&self) -> Result<u64, HostError> {
         let dt = self.dt_s();
         let (d, steps) = match (&self.drive, self.scenario.duration_s) {
@@ -166,15 +164,11 @@ impl Case {
                 number(dt)
             )));
         }
-        if steps > MAX_STEPS as f64 {
-            return Err(HostError::Usage(format!(
-                "the run ({} s at dt = {} s) would take {steps:.3e} steps, more than the {:e} \
-                 allowed: shorten --duration (or the trace) or lengthen --dt",
-                number(d),
-                number(dt),
-                MAX_STEPS as f64
-            )));
-        }
+        check_work(&Work::run(
+            steps,
+            format!("the run ({} s at dt = {} s)", rounded(d), number(dt)),
+            "shorten --duration (or the trace), lower --window-start or lengthen --dt",
+        ))?;
         Ok(steps as u64)
     }
 
