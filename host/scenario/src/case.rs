@@ -1,10 +1,11 @@
 //! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
-use crate::preflight::{check_work, rounded, Work};
+use crate::preflight::{check_work, resolution, rounded, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
+use crate::trace_features::shortest_cycle_s;
 use deg_core::CycleSummary;
 use deg_sim::error::{number, HostError, InternalError};
 use deg_sim::progress::Progress;
@@ -45,6 +46,8 @@ pub struct Case {
     pub scenario: Scenario,
     /// The drive.
     pub drive: Drive,
+    /// What the checks before the run found worth telling (an under-resolved step).
+    pub notes: Vec<String>,
 }
 
 impl Case {
@@ -72,9 +75,17 @@ impl Case {
     /// The scenario's cosine drive.
     pub fn cosine(settings: &Settings) -> Result<Case, HostError> {
         let scenario = resolve(settings, DriveKind::Cosine)?;
+        let f = scenario.drive.frequency_hz;
+        let per_cycle = scenario.period_s() / scenario.dt_s;
+        let note = resolution(
+            per_cycle,
+            &format!("the {} Hz drive", rounded(f)),
+            "raise --steps-per-cycle or shorten --dt",
+        )?;
         Ok(Case {
             drive: Drive::Cosine(scenario.drive),
             scenario,
+            notes: note.into_iter().collect(),
         })
     }
 
@@ -90,9 +101,19 @@ impl Case {
         };
         let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
         let trace = trace::read(path, &limits, ramp)?;
+        let (t, y) = trace.excitation.stretch.samples();
+        let note = match shortest_cycle_s(t, y) {
+            Some(cycle) => resolution(
+                cycle / scenario.dt_s,
+                &format!("the trace's shortest cycle ({} s)", rounded(cycle)),
+                "shorten --dt",
+            )?,
+            None => None,
+        };
         Ok(Case {
             scenario,
             drive: Drive::Trace(trace),
+            notes: note.into_iter().collect(),
         })
     }
 
@@ -228,10 +249,10 @@ impl Case {
 
     /// Things to tell the user: the trace's warnings and the core's notable status bits.
     pub fn warnings(&self, outcome: &Outcome) -> Vec<String> {
-        let mut w: Vec<String> = match &self.drive {
-            Drive::Trace(t) => t.warnings.clone(),
-            Drive::Cosine(_) => vec![],
-        };
+        let mut w = self.notes.clone();
+        if let Drive::Trace(t) = &self.drive {
+            w.extend(t.warnings.iter().cloned());
+        }
         let o = &self.scenario.spec.options;
         let notes: [(usize, String); 6] = [
             (1, format!("FIELD_HIGH: the true field exceeded {:e} V/m, where the ohmic leakage model stops holding", o.field_threshold_v_per_m)),

@@ -19,5 +19,6 @@ mod scenario_model;
 pub mod settings;
 pub mod si;
 pub mod trace;
+pub mod trace_features;
 mod trace_rows;
 pub mod waves;

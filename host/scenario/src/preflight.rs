@@ -142,9 +142,13 @@ pub fn eta_error(steps_per_cycle: f64) -> f64 {
 
 /// Judges a time step against the cycle it must resolve: `steps_per_cycle` core steps per
 /// period (for a trace, per its shortest cycle), `what` the cycle ("the 1 Hz drive").
-/// `Ok(Some(warning))` when the estimated η error exceeds [`ETA_ERROR_WARNING`]; an error
-/// below [`STEPS_PER_CYCLE_FLOOR`] unless `--force`.
-pub fn resolution(steps_per_cycle: f64, what: &str) -> Result<Option<String>, HostError> {
+/// `change`: the flags that refine the step. `Ok(Some(warning))` when the estimated η error
+/// exceeds [`ETA_ERROR_WARNING`]; an error below [`STEPS_PER_CYCLE_FLOOR`] unless `--force`.
+pub fn resolution(
+    steps_per_cycle: f64,
+    what: &str,
+    change: &str,
+) -> Result<Option<String>, HostError> {
     let err = eta_error(steps_per_cycle);
     let text = format!(
         "{} core steps per cycle of {what}: the estimated error of η is ±{} percentage \
@@ -176,10 +180,10 @@ mod tests {
 
     #[test]
     fn resolution_warns_then_refuses() {
-        assert_eq!(resolution(1000.0, "the drive").unwrap(), None);
-        let w = resolution(50.0, "the drive").unwrap().unwrap();
+        assert_eq!(resolution(1000.0, "the drive", "x").unwrap(), None);
+        let w = resolution(50.0, "the drive", "x").unwrap().unwrap();
         assert!(w.contains("±0.284 percentage points"), "{w}");
-        let e = resolution(5.0, "the drive").unwrap_err();
+        let e = resolution(5.0, "the drive", "x").unwrap_err();
         assert_eq!(e.exit_code(), 2);
         assert!(e.to_string().contains("--force"), "{e}");
     }
