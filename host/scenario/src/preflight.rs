@@ -158,12 +158,11 @@ pub fn resolution(
     );
     if steps_per_cycle < STEPS_PER_CYCLE_FLOOR && !forced() {
         return Err(HostError::Usage(format!(
-            "{text}; fewer than {STEPS_PER_CYCLE_FLOOR} steps per cycle are refused: raise \
-             --steps-per-cycle or shorten --dt, or give --force to run it anyway"
+            "{text}; fewer than {STEPS_PER_CYCLE_FLOOR} steps per cycle are refused: \
+             {change}, or give --force to run it anyway"
         )));
     }
-    Ok((err > ETA_ERROR_WARNING)
-        .then(|| format!("{text}; raise --steps-per-cycle or shorten --dt for a closer result")))
+    Ok((err > ETA_ERROR_WARNING).then(|| format!("{text}; {change} for a closer result")))
 }
 
 #[cfg(test)]
