@@ -146,6 +146,12 @@ pub fn execute(a: &SweepArgs) -> Result<(), HostError> {
     let base = a.scenario.settings()?;
     let case = deg_scenario::case::Case::cosine(&base)?;
     let rows = a.shard.map(|s| s.rows(sweep::point_count(x, a.y.as_ref())));
+    // At the base case's steps, before every point is resolved (a grid of 10⁹ points is
+    // refused here, not after resolving them all).
+    let count = rows
+        .as_ref()
+        .map_or(sweep::point_count(x, a.y.as_ref()), |r| r.len());
+    sweep::check_work(case.steps()? as f64, count)?;
     let points = sweep::run_rows(&base, x, a.y.as_ref(), rows, &Progress::stderr())?;
     emit(a.out.as_deref(), &report(a, x, &points, &case)?)?;
     if let Some(plot) = &a.plot {

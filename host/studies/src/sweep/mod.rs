@@ -14,6 +14,7 @@ pub mod shard;
 pub use axis_error::AxisError;
 
 use deg_scenario::case::Case;
+use deg_scenario::preflight;
 use deg_scenario::registry::{self, Setting};
 use deg_scenario::settings::{Engine, Origin, Settings};
 use deg_scenario::si::{si_number, NumberError};
@@ -307,15 +308,22 @@ pub fn run_rows(
         }
         s
     };
-    // Every point must resolve (values in range, windows inside the runs) before anything runs.
+    // Every point must resolve (values in range, windows inside the runs) before anything
+    // runs, and the points to run must fit the work limit.
+    let mut steps = Vec::with_capacity(points.len());
     for p in &points {
         let case = Case::cosine(&settings_of(p))?;
         case.window()?;
+        steps.push(case.steps()? as f64);
     }
-    let points = match rows {
-        Some(r) => points[r].to_vec(),
-        None => points,
+    let (points, steps) = match rows {
+        Some(r) => (points[r.clone()].to_vec(), &steps[r]),
+        None => (points, &steps[..]),
     };
+    check_work(
+        steps.iter().sum::<f64>() / steps.len().max(1) as f64,
+        steps.len(),
+    )?;
     let results = par_map(&points, progress, "sweep", |p| {
         evaluate(&settings_of(p)).map_err(Arc::new)
     });
@@ -324,6 +332,17 @@ pub fn run_rows(
         .zip(results)
         .map(|((x, y), result)| Point { x, y, result })
         .collect())
+}
+
+/// A sweep's work, `points` points of `steps_per_point` core steps on average, checked against
+/// the limit ([`preflight::check_work`]).
+pub fn check_work(steps_per_point: f64, points: usize) -> Result<(), HostError> {
+    preflight::check_work(&preflight::Work::runs(
+        steps_per_point,
+        points as f64,
+        format!("the sweep's {points} points"),
+        "use fewer points in --x/--y, lower --window-start, or split it with --shard",
+    ))
 }
 
 deg_sim::choice! {
