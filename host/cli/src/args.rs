@@ -34,6 +34,23 @@ const SCENARIO_HELP: &str = "Scenario file (TOML; format in docs/cli.md). Repeat
     several, later ones over earlier ones (e.g. a case, then a material from `deg calibrate \
     --out`). Flags override them.";
 
+/// A pair `LO,HI` of SI numbers, optionally in brackets (`[LO,HI]`, as messages print a
+/// bracket), for flags such as `deg lambda-max --bracket`.
+pub fn number_pair(text: &str) -> Result<(f64, f64), String> {
+    let inner = text.trim();
+    let inner = inner
+        .strip_prefix('[')
+        .and_then(|t| t.strip_suffix(']'))
+        .unwrap_or(inner);
+    match inner.split(',').collect::<Vec<_>>().as_slice() {
+        [lo, hi] => Ok((si_number(lo.trim())?, si_number(hi.trim())?)),
+        parts => Err(format!(
+            "`{text}`: expected two numbers LO,HI (or [LO,HI]), got {}",
+            parts.len()
+        )),
+    }
+}
+
 /// The value's placeholder in the help, from the unit (`OHM` for Ω).
 fn value_name<F>(p: &Param<F>) -> &'static str {
     match p.kind {

@@ -1,10 +1,11 @@
 //! `deg lambda-max`: the largest stretch amplitude with S1 ≥ 0 over a stabilised cycle
 //! (Table 4, docs/model.md §7).
 
-use super::args::{si_number, ScenarioArgs};
+use super::args::{number_pair, si_number, ScenarioArgs};
 use super::{emit, json_text, Format};
 use crate::choice::choice;
 use clap::Args;
+use deg_scenario::preflight::{check_work, Work};
 use deg_scenario::scenario::{resolve, DriveKind, Scenario};
 use deg_scenario::settings::{Engine, Origin, RunField};
 use deg_sim::error::HostError;
@@ -60,9 +61,9 @@ pub struct LambdaMaxArgs {
     /// t = 0 (the transient included).
     #[arg(long, value_parser = choice::<Sampling>(), default_value = "cycle", help_heading = "Search")]
     pub sampling: Sampling,
-    /// Initial bracket LO,HI on Λ (default min(0.05, (λo − 1)/10), λo − 1.001).
-    #[arg(long, value_name = "LO,HI", value_delimiter = ',', num_args = 2, value_parser = si_number, help_heading = "Search")]
-    pub bracket: Option<Vec<f64>>,
+    /// Initial bracket on Λ, `LO,HI` or `[LO,HI]` (default min(0.05, (λo − 1)/10), λo − 1.001).
+    #[arg(long, value_name = "LO,HI", value_parser = number_pair, allow_hyphen_values = true, help_heading = "Search")]
+    pub bracket: Option<(f64, f64)>,
     /// Report format (csv is not offered: json or table).
     #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
     pub format: Format,
@@ -112,7 +113,7 @@ pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
         warmup_s: a.warmup,
         tol: a.tol,
         measure: a.stress,
-        bracket: a.bracket.as_ref().map(|b| (b[0], b[1])),
+        bracket: a.bracket,
         law: a.evolution_law,
         start: a.viscous_start,
         sampling: a.sampling,
@@ -122,6 +123,10 @@ pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
         if w.is_nan() || w < 0.0 {
             return Err(HostError::Usage(format!("--warmup {w}: expected >= 0 s")));
         }
+    }
+    check_search(&sc, &cfg)?;
+    if let Some(w) = sc.resolution_note()? {
+        super::note(&format!("warning: {w}"));
     }
     let r = lambda_max::lambda_max(&sc, &cfg)?;
     let paper = published::lambda_max(sc.drive.mean);
@@ -148,6 +153,27 @@ pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
         _ => table(&sc, &r, paper, engine, a.evolution_law, a.sampling),
     };
     emit(a.out.as_deref(), &text)
+}
+
+/// The search's work before it starts: each evaluation runs the warm-up and two periods, and
+/// Brent's method needs about as many evaluations as bisection, 2 + log2(width / tol), at
+/// most the configured maximum.
+fn check_search(sc: &Scenario, cfg: &Config) -> Result<(), HostError> {
+    let (lo, hi) = cfg
+        .bracket
+        .unwrap_or_else(|| lambda_max::default_bracket(sc.drive.mean));
+    let evaluations =
+        (2.0 + ((hi - lo) / cfg.tol).log2().ceil().max(0.0)).min(cfg.max_evaluations as f64);
+    let steps = (lambda_max::warmup_s(sc, cfg) + 2.0 * sc.period_s()) / sc.dt_s;
+    if !(evaluations.is_finite() && steps.is_finite()) {
+        return Ok(()); // a bad --tol, --warmup or bracket is the search's own error
+    }
+    check_work(&Work::runs(
+        steps,
+        evaluations,
+        format!("the search's {evaluations} evaluations (warm-up and two periods each)"),
+        "lower --warmup, widen --tol, narrow --bracket or lengthen --dt",
+    ))
 }
 
 /// The model, drive and engine of the search.

@@ -75,13 +75,7 @@ impl Case {
     /// The scenario's cosine drive.
     pub fn cosine(settings: &Settings) -> Result<Case, HostError> {
         let scenario = resolve(settings, DriveKind::Cosine)?;
-        let f = scenario.drive.frequency_hz;
-        let per_cycle = scenario.period_s() / scenario.dt_s;
-        let note = resolution(
-            per_cycle,
-            &format!("the {} Hz drive", rounded(f)),
-            "raise --steps-per-cycle or shorten --dt",
-        )?;
+        let note = scenario.resolution_note()?;
         Ok(Case {
             drive: Drive::Cosine(scenario.drive),
             scenario,

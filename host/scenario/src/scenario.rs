@@ -2,6 +2,7 @@
 //! settings, from the merged [`Settings`] layers. Every value is checked here, against the
 //! core's own ranges, and a bad one is reported at its origin (flag or file:line:column).
 
+use crate::preflight;
 use crate::registry::RunField;
 use crate::scenario_drive::{drive, engine, time_step};
 use crate::scenario_model::model_spec;
@@ -68,6 +69,19 @@ impl Scenario {
     /// The excitation period T = 1/f, s.
     pub fn period_s(&self) -> f64 {
         1.0 / self.drive.frequency_hz
+    }
+
+    /// The cosine drive's resolution judged before the run ([`preflight::resolution`]): a
+    /// warning for a coarse step, an error below the floor unless `--force`.
+    pub fn resolution_note(&self) -> Result<Option<String>, HostError> {
+        preflight::resolution(
+            self.period_s() / self.dt_s,
+            &format!(
+                "the {} Hz drive",
+                preflight::rounded(self.drive.frequency_hz)
+            ),
+            "raise --steps-per-cycle or shorten --dt",
+        )
     }
 
     /// One line naming the model and circuit (no drive).
