@@ -2,6 +2,7 @@
 
 use super::{emit, json_text, note};
 use clap::{Args, ValueEnum};
+use deg_scenario::preflight::{check_work, Work};
 use deg_sim::atomic_write;
 use deg_sim::error::HostError;
 use deg_sim::progress::Progress;
@@ -76,6 +77,23 @@ fn parse_grid(text: &str) -> Result<(usize, usize), String> {
     Ok((parse(a)?, parse(b)?))
 }
 
+/// The η maps' work before they start (the part that grows with --map-grid and
+/// --steps-per-cycle): 9 maps of NF × NR points on the core, each run over the window
+/// [200, 201] s at its frequency, (200 f + 1)·N steps, f geometric over 0.1 … 10 Hz.
+fn check_maps(opts: &Options) -> Result<(), HostError> {
+    let (nf, nr) = opts.map_grid;
+    let n = f64::from(opts.steps_per_cycle);
+    let f = paper::geometric(0.1, 10.0, nf);
+    let mean = f.iter().map(|f| (200.0 * f + 1.0) * n).sum::<f64>() / f.len().max(1) as f64;
+    let points = 9 * nf * nr;
+    check_work(&Work::runs(
+        mean,
+        points as f64,
+        format!("the η maps' {points} points ({nf}x{nr} each)"),
+        "lower --map-grid or --steps-per-cycle",
+    ))
+}
+
 /// Runs `deg paper`.
 pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
     let started = std::time::Instant::now();
@@ -85,6 +103,9 @@ pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
         map_grid: a.map_grid,
         ..Options::default()
     };
+    if opts.out.is_some() {
+        check_maps(&opts)?;
+    }
     let r = paper::reproduce(&opts, &Progress::stderr())?;
     let table = format!(
         "Bortot, Denzer, Menzel & Gei (IJSS 2016) reproduced by deg: paper vs deg, rel diff = (deg − paper)/paper\n{}",
