@@ -103,7 +103,9 @@ pub fn execute(a: &ControlArgs) -> Result<(), HostError> {
         battery_max_v: f64::MAX,
     };
     let trace = trace::read(&a.trace, &limits, (0.0, 0.0))?;
-    for w in &trace.warnings {
+    let (t, y) = trace.excitation.stretch.samples();
+    let coarse = deg_scenario::preflight::check_replay(t, y, a.dt)?;
+    for w in coarse.iter().chain(&trace.warnings) {
         note(&format!("warning: {w}"));
     }
     if trace.excitation.battery.is_some() {

@@ -1,11 +1,10 @@
 //! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
-use crate::preflight::{check_work, resolution, rounded, Work};
+use crate::preflight::{check_replay, check_work, rounded, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
-use crate::trace_features::shortest_cycle_s;
 use deg_core::CycleSummary;
 use deg_sim::error::{number, HostError, InternalError};
 use deg_sim::progress::Progress;
@@ -96,14 +95,7 @@ impl Case {
         let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
         let trace = trace::read(path, &limits, ramp)?;
         let (t, y) = trace.excitation.stretch.samples();
-        let note = match shortest_cycle_s(t, y) {
-            Some(cycle) => resolution(
-                cycle / scenario.dt_s,
-                &format!("the trace's shortest cycle ({} s)", rounded(cycle)),
-                "shorten --dt",
-            )?,
-            None => None,
-        };
+        let note = check_replay(t, y, scenario.dt_s)?;
         Ok(Case {
             scenario,
             drive: Drive::Trace(trace),

@@ -134,6 +134,29 @@ pub fn check_work(work: &Work) -> Result<(), HostError> {
     )))
 }
 
+/// A replay of a trace spanning `span_s` at the step `dt_s`: its work, and its resolution
+/// against the trace's shortest cycle ([`crate::trace_features`]); the warning, if any.
+pub fn check_replay(t: &[f64], y: &[f64], dt_s: f64) -> Result<Option<String>, HostError> {
+    let span = t.last().copied().unwrap_or(0.0) - t.first().copied().unwrap_or(0.0);
+    check_work(&Work::run(
+        span / dt_s,
+        format!(
+            "the replay ({} s at dt = {} s)",
+            rounded(span),
+            number(dt_s)
+        ),
+        "shorten the trace or lengthen --dt",
+    ))?;
+    match crate::trace_features::shortest_cycle_s(t, y) {
+        Some(cycle) => resolution(
+            cycle / dt_s,
+            &format!("the trace's shortest cycle ({} s)", rounded(cycle)),
+            "shorten --dt",
+        ),
+        None => Ok(None),
+    }
+}
+
 /// The estimated |Δη| of the core at `steps_per_cycle` steps per period (see
 /// [`ETA_ERROR_CONSTANT`]).
 pub fn eta_error(steps_per_cycle: f64) -> f64 {
