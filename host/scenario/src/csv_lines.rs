@@ -65,6 +65,16 @@ pub(crate) fn shown(text: &str) -> String {
     }
 }
 
+/// Fields as a message lists them: each [`shown`], at most 8, then how many more.
+pub(crate) fn listed<'a>(fields: impl IntoIterator<Item = &'a str>, separator: &str) -> String {
+    let all: Vec<&str> = fields.into_iter().collect();
+    let mut parts: Vec<String> = all.iter().take(8).map(|f| shown(f)).collect();
+    if all.len() > 8 {
+        parts.push(format!("… ({} more)", all.len() - 8));
+    }
+    parts.join(separator)
+}
+
 /// What a CSV reading error means, naming the column when known.
 pub(crate) fn read_error(e: &csv::Error, header: &csv::StringRecord) -> String {
     match e.kind() {

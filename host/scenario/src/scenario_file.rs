@@ -222,14 +222,10 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
-/// Reads and parses a scenario file.
+/// Reads (`-`: standard input, at most [`crate::preflight::MAX_SCENARIO_BYTES`]) and parses
+/// a scenario file.
 pub fn load(path: &Path) -> Result<Settings, HostError> {
-    let bytes = std::fs::read(path).map_err(|e| HostError::Input {
-        path: path.to_path_buf(),
-        line: None,
-        column: None,
-        message: format!("cannot read the scenario file: {e}"),
-    })?;
+    let bytes = crate::input::read_scenario(path)?;
     parse_bytes(&bytes, path)
 }
 

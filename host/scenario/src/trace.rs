@@ -10,8 +10,8 @@
 //! samples it at its fixed step, the reference integrates it. Time is measured from the first
 //! row (a trace whose first time is t0 runs as if it started at 0).
 
-use crate::csv_lines::read_error;
 pub use crate::csv_lines::Lines;
+use crate::csv_lines::{listed, read_error};
 use crate::trace_rows::Rows;
 use deg_sim::error::HostError;
 #[allow(unused_imports)] // for the docs' links
@@ -50,15 +50,11 @@ pub struct Trace {
 const REQUIRED: [&str; 2] = ["time_s", "stretch"];
 const OPTIONAL: &str = "battery_v";
 
-/// Reads and validates `path`. Without a `battery_v` column the battery follows `ramp`
+/// Reads (`-`: standard input, lines bounded by [`crate::preflight::MAX_LINE_BYTES`]) and
+/// validates `path`. Without a `battery_v` column the battery follows `ramp`
 /// = (φo in V, ramp duration in s).
 pub fn read(path: &Path, limits: &TraceLimits, ramp: (f64, f64)) -> Result<Trace, HostError> {
-    let bytes = std::fs::read(path).map_err(|e| HostError::Input {
-        path: path.to_path_buf(),
-        line: None,
-        column: None,
-        message: format!("cannot read the trace: {e}"),
-    })?;
+    let bytes = crate::input::read_lines(path, "trace")?;
     parse(path, &bytes, limits, ramp)
 }
 
@@ -113,7 +109,7 @@ pub fn parse(
                     "{} fields, but the header names {}: expected one value per column ({})",
                     record.len(),
                     header.len(),
-                    header.iter().collect::<Vec<_>>().join(",")
+                    listed(header.iter(), ",")
                 ),
             ));
         }
@@ -167,7 +163,7 @@ impl Columns {
                 let found: Vec<&str> = header.iter().collect();
                 err(format!(
                     "missing column `{name}` (the header has: {}); expected {expected}",
-                    found.join(", ")
+                    listed(found, ", ")
                 ))
             })?;
         }
@@ -182,7 +178,7 @@ impl Columns {
             warnings.push(format!(
                 "{}: ignoring column(s) {} (a trace uses time_s, stretch, battery_v)",
                 path.display(),
-                ignored.join(", ")
+                listed(ignored, ", ")
             ));
         }
         let columns = Columns {
