@@ -412,7 +412,7 @@ fn trace_refuses_the_cosine_stretch_flags() {
         dir.path(),
         &["replay", "t.csv", "--amplitude", "0.3", "--out", "out.csv"],
         2,
-        &["deg: usage error: --amplitude: does not apply to a trace (the trace gives the stretch"],
+        &["deg: usage error: --amplitude: drive.amplitude: has no effect on this run (the trace gives the stretch)"],
         &["t.csv"],
     );
 }

@@ -1,6 +1,7 @@
 //! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
+use crate::effect::{without_effect, Driven};
 use crate::preflight::{check_replay, check_work, rounded, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
@@ -85,7 +86,11 @@ impl Case {
     /// A trace file; its values are checked against the scenario's limits, and without a
     /// `battery_v` column the battery ramps to --battery over --ramp.
     pub fn trace(settings: &Settings, path: &Path) -> Result<Case, HostError> {
-        let scenario = resolve(settings, DriveKind::Trace)?;
+        // The settings without effect on any trace go first (a preset's steps per cycle must
+        // not stop its material from driving a trace); those that depend on the trace's
+        // columns once it is read.
+        let (cleaned, _) = without_effect(settings, Driven::Trace { battery: false })?;
+        let scenario = resolve(&cleaned, DriveKind::Trace)?;
         let o = &scenario.spec.options;
         let limits = TraceLimits {
             stretch_min: o.stretch_min,
@@ -94,12 +99,14 @@ impl Case {
         };
         let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
         let trace = trace::read(path, &limits, ramp)?;
+        let battery = trace.excitation.battery.is_some();
+        let (_, ignored) = without_effect(settings, Driven::Trace { battery })?;
         let (t, y) = trace.excitation.stretch.samples();
         let note = check_replay(t, y, scenario.dt_s)?;
         Ok(Case {
             scenario,
             drive: Drive::Trace(trace),
-            notes: note.into_iter().collect(),
+            notes: ignored.into_iter().chain(note).collect(),
         })
     }
 

@@ -75,7 +75,8 @@ pub fn load(name: &str) -> Result<Settings, HostError> {
     match PRESETS.iter().find(|(n, _)| *n == name) {
         Some((n, text)) => scenario_file::parse(text, SourceKind::Preset(n)),
         None => Err(HostError::Usage(format!(
-            "--preset: no preset `{name}`; the presets are: {} (see `deg presets`)",
+            "--preset: no preset `{name}`{}; the presets are: {} (see `deg presets`)",
+            scenario_file::did_you_mean(name, &names()),
             names().join(", ")
         ))),
     }

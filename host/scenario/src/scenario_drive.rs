@@ -7,7 +7,7 @@ use crate::scenario::{
     highest, or, pick, require, require_run, run_real, DriveKind, Either, DEFAULT_STEPS_PER_CYCLE,
     DEFAULT_TRACE_DT_S,
 };
-use crate::settings::{Engine, Origin, Precision, Settings};
+use crate::settings::{Engine, Precision, Settings};
 use deg_core::ParamField;
 use deg_sim::error::HostError;
 use deg_sim::model::ModelSpec;
@@ -39,19 +39,6 @@ pub(crate) fn drive(
 fn stretch(s: &Settings, kind: DriveKind, spec: &ModelSpec) -> Result<(f64, f64), HostError> {
     let lambda_o = run_real(s, RunField::LambdaO);
     let amplitude = run_real(s, RunField::Amplitude);
-    if kind == DriveKind::Trace {
-        // The trace gives λ(t): a cosine's mean and amplitude on the command line would be
-        // silently ignored.
-        for field in [RunField::LambdaO, RunField::Amplitude] {
-            if let Some(Origin::Flag(name)) = s.origin(field) {
-                return Err(HostError::Usage(format!(
-                    "{name}: does not apply to a trace (the trace gives the stretch; of the \
-                     drive flags only --battery, --ramp and --frequency, for the ramp's \
-                     default T/2, apply)"
-                )));
-            }
-        }
-    }
     let mean = require_run(&lambda_o, RunField::LambdaO)?;
     let amp = require_run(&amplitude, RunField::Amplitude)?;
     let (lo, hi) = (spec.options.stretch_min, spec.options.stretch_max);

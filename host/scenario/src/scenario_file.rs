@@ -187,13 +187,21 @@ fn unknown_field(name: &str, prefix: &str) -> String {
         2 => format!("expected {} or {}", quoted[0], quoted[1]),
         _ => format!("expected one of {}", quoted.join(", ")),
     };
+    format!(
+        "unknown field `{name}`, {expected}{}",
+        did_you_mean(name, &names)
+    )
+}
+
+/// " (did you mean `x`?)" for the name of `names` closest to `name` (Jaro–Winkler ≥ 0.8), else
+/// nothing: the one suggestion rule of scenario keys and preset names.
+pub fn did_you_mean(name: &str, names: &[&str]) -> String {
     let close = names
         .iter()
         .map(|n| (strsim::jaro_winkler(name, n), *n))
         .filter(|(score, _)| *score >= 0.8)
         .max_by(|a, b| a.0.total_cmp(&b.0));
-    let hint = close.map_or(String::new(), |(_, n)| format!(" (did you mean `{n}`?)"));
-    format!("unknown field `{name}`, {expected}{hint}")
+    close.map_or(String::new(), |(_, n)| format!(" (did you mean `{n}`?)"))
 }
 
 /// A value as serde's messages name it (`integer `5``).
