@@ -40,11 +40,11 @@ pub struct LambdaMaxArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
     /// Width of the final bracket on Λ [–].
-    #[arg(long, value_name = "X", default_value = "1e-4", value_parser = si_number, help_heading = "Search")]
+    #[arg(long, value_name = "X", default_value = "1e-4", value_parser = si_number, allow_hyphen_values = true, help_heading = "Search")]
     pub tol: f64,
     /// Warm-up before the sampled cycle [s] (default 12 τ of the slowest branch; 200 s without
     /// branches).
-    #[arg(long, value_name = "S", value_parser = si_number, help_heading = "Search")]
+    #[arg(long, value_name = "S", value_parser = si_number, allow_hyphen_values = true, help_heading = "Search")]
     pub warmup: Option<f64>,
     /// The stress that must stay >= 0: total (with the electrical term) or its mechanical part.
     #[arg(long, value_parser = choice::<StressMeasure>(), default_value = "total", help_heading = "Search")]

@@ -2,7 +2,7 @@
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
 use crate::effect::{without_effect, Driven};
-use crate::preflight::{check_replay, check_work, rounded, Work};
+use crate::preflight::{check_work, rounded, trace_resolution, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
@@ -102,7 +102,7 @@ impl Case {
         let battery = trace.excitation.battery.is_some();
         let (_, ignored) = without_effect(settings, Driven::Trace { battery })?;
         let (t, y) = trace.excitation.stretch.samples();
-        let note = check_replay(t, y, scenario.dt_s)?;
+        let note = trace_resolution(t, y, scenario.dt_s)?;
         Ok(Case {
             scenario,
             drive: Drive::Trace(trace),

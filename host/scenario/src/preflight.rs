@@ -147,6 +147,17 @@ pub fn check_replay(t: &[f64], y: &[f64], dt_s: f64) -> Result<Option<String>, H
         ),
         "shorten the trace or lengthen --dt",
     ))?;
+    trace_resolution(t, y, dt_s)
+}
+
+/// The resolution of a replay at `dt_s` against the trace's shortest cycle
+/// ([`crate::trace_features`]); nothing to judge when the trace is shorter than one step (the
+/// run's own check refuses it).
+pub fn trace_resolution(t: &[f64], y: &[f64], dt_s: f64) -> Result<Option<String>, HostError> {
+    let span = t.last().copied().unwrap_or(0.0) - t.first().copied().unwrap_or(0.0);
+    if !(span >= dt_s) {
+        return Ok(None);
+    }
     match crate::trace_features::shortest_cycle_s(t, y) {
         Some(cycle) => resolution(
             cycle / dt_s,
