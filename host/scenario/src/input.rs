@@ -1,8 +1,7 @@
 //! Reading an input file, or standard input for the path `-`, within the limits of
 //! [`crate::preflight`]: a CSV file line by line, refused at its first line longer than
-//! [`MAX_LINE_BYTES`](crate::preflight::MAX_LINE_BYTES) (a file with no newline is not read
-//! whole); a scenario file refused past
-//! [`MAX_SCENARIO_BYTES`](crate::preflight::MAX_SCENARIO_BYTES).
+//! [`MAX_LINE_BYTES`] (a file with no newline is not read whole); a scenario file refused past
+//! [`MAX_SCENARIO_BYTES`].
 
 use crate::preflight::{MAX_LINE_BYTES, MAX_SCENARIO_BYTES};
 use deg_sim::error::HostError;

@@ -111,7 +111,7 @@ pub fn rounded(x: f64) -> String {
 pub fn check_work(work: &Work) -> Result<(), HostError> {
     let total = work.total();
     // Written so that NaN fails too.
-    if !(work.steps_per_run <= HARD_LIMIT_STEPS) {
+    if work.steps_per_run.is_nan() || work.steps_per_run > HARD_LIMIT_STEPS {
         return Err(HostError::Usage(format!(
             "{} would take {} core steps{}, more than the {HARD_LIMIT_STEPS:e} any run may \
              take, even with --force: {}",
@@ -155,7 +155,7 @@ pub fn check_replay(t: &[f64], y: &[f64], dt_s: f64) -> Result<Option<String>, H
 /// run's own check refuses it).
 pub fn trace_resolution(t: &[f64], y: &[f64], dt_s: f64) -> Result<Option<String>, HostError> {
     let span = t.last().copied().unwrap_or(0.0) - t.first().copied().unwrap_or(0.0);
-    if !(span >= dt_s) {
+    if span.is_nan() || span < dt_s {
         return Ok(None);
     }
     match crate::trace_features::shortest_cycle_s(t, y) {

@@ -32,7 +32,7 @@ fn turning_points(t: &[f64], y: &[f64]) -> Vec<f64> {
             (a.min(v), b.max(v))
         });
     let band = SWING_FRACTION * (hi - lo);
-    if !(band > 0.0) || t.len() != y.len() {
+    if band.is_nan() || band <= 0.0 || t.len() != y.len() {
         return Vec::new();
     }
     let mut turns = Vec::new();
