@@ -72,6 +72,11 @@ pub struct Cli {
     /// names of the plot files written.
     #[arg(short, long, global = true)]
     pub quiet: bool,
+    /// Run a request past the work limit (10^9 core steps) or below the resolution floor (20
+    /// steps per cycle), which are otherwise refused before any work (docs/cli.md, "Limits
+    /// before work"). Input size limits stay.
+    #[arg(long, global = true)]
+    pub force: bool,
     /// The subcommand.
     #[command(subcommand)]
     pub command: Command,
@@ -137,6 +142,7 @@ pub enum Format {
 pub fn main() -> i32 {
     let cli = Cli::parse();
     QUIET.store(cli.quiet, Ordering::Relaxed);
+    deg_scenario::preflight::set_force(cli.force);
     if let Err(e) = output::remove_temporaries_on_signal() {
         note(&format!(
             "warning: SIGINT/SIGTERM would leave temporary files: {e}"

@@ -1,20 +1,18 @@
 //! A case to simulate: a resolved [`Scenario`] with the paper's cosine drive or a replayed
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
+use crate::effect::{without_effect, Driven};
+use crate::preflight::{check_work, rounded, trace_resolution, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
 use deg_core::CycleSummary;
 use deg_sim::error::{HostError, InternalError};
-use deg_sim::number::{derived, number, significant};
+use deg_sim::number::{derived, number};
 use deg_sim::progress::Progress;
 use deg_sim::signal::{CosineExcitation, Excitation};
 use deg_sim::simulation::{self, Grid, Outcome, Request, StepRange};
 use std::path::Path;
-
-/// The most steps a run may take: 10^10, about 20 minutes of the core at 130 ns per step (a
-/// longer run is almost certainly a typo in --duration or --dt, or a trace in the wrong unit).
-pub const MAX_STEPS: u64 = 10_000_000_000;
 
 /// What drives a case, λ(t) and φo(t): one of the ways they can be given.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,6 +47,8 @@ pub struct Case {
     pub scenario: Scenario,
     /// The drive.
     pub drive: Drive,
+    /// What the checks before the run found worth telling (an under-resolved step).
+    pub notes: Vec<String>,
 }
 
 impl Case {
@@ -76,16 +76,22 @@ impl Case {
     /// The scenario's cosine drive.
     pub fn cosine(settings: &Settings) -> Result<Case, HostError> {
         let scenario = resolve(settings, DriveKind::Cosine)?;
+        let note = scenario.resolution_note()?;
         Ok(Case {
             drive: Drive::Cosine(scenario.drive),
             scenario,
+            notes: note.into_iter().collect(),
         })
     }
 
     /// A trace file; its values are checked against the scenario's limits, and without a
     /// `battery_v` column the battery ramps to --battery over --ramp.
     pub fn trace(settings: &Settings, path: &Path) -> Result<Case, HostError> {
-        let scenario = resolve(settings, DriveKind::Trace)?;
+        // The settings without effect on any trace go first (a preset's steps per cycle must
+        // not stop its material from driving a trace); those that depend on the trace's
+        // columns once it is read.
+        let (cleaned, _) = without_effect(settings, Driven::Trace { battery: false })?;
+        let scenario = resolve(&cleaned, DriveKind::Trace)?;
         let o = &scenario.spec.options;
         let limits = TraceLimits {
             stretch_min: o.stretch_min,
@@ -94,9 +100,14 @@ impl Case {
         };
         let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
         let trace = trace::read(path, &limits, ramp)?;
+        let battery = trace.excitation.battery.is_some();
+        let (_, ignored) = without_effect(settings, Driven::Trace { battery })?;
+        let (t, y) = trace.excitation.stretch.samples();
+        let note = trace_resolution(t, y, scenario.dt_s)?;
         Ok(Case {
             scenario,
             drive: Drive::Trace(trace),
+            notes: ignored.into_iter().chain(note).collect(),
         })
     }
 
@@ -116,7 +127,7 @@ impl Case {
             return None;
         }
         let dt = self.dt_s();
-        // Saturating conversions: a huge window is caught by `steps` (MAX_STEPS).
+        // Saturating conversions: a huge window is caught by `steps` (the work limit).
         let start = (self.scenario.window_start_s / dt).round() as u64;
         let len = ((self.scenario.period_s() / dt).round() as u64).max(1);
         Some(StepRange {
@@ -125,7 +136,8 @@ impl Case {
         })
     }
 
-    /// The number of steps of the run (at least 1, at most [`MAX_STEPS`]).
+    /// The number of steps of the run: at least 1, within the work limit of one run
+    /// ([`check_work`]: 10⁹ steps unless `--force`).
     pub fn steps(&self) -> Result<u64, HostError> {
         let dt = self.dt_s();
         let (d, steps) = match (&self.drive, self.scenario.duration_s) {
@@ -167,16 +179,11 @@ impl Case {
                 number(dt)
             )));
         }
-        if steps > MAX_STEPS as f64 {
-            return Err(HostError::Usage(format!(
-                "the run ({} s at dt = {} s) would take {} steps, more than the {} \
-                 allowed: shorten --duration (or the trace) or lengthen --dt",
-                number(d),
-                number(dt),
-                significant(steps, 4),
-                number(MAX_STEPS as f64)
-            )));
-        }
+        check_work(&Work::run(
+            steps,
+            format!("the run ({} s at dt = {} s)", rounded(d), number(dt)),
+            "shorten --duration (or the trace), lower --window-start or lengthen --dt",
+        ))?;
         Ok(steps as u64)
     }
 
@@ -236,10 +243,10 @@ impl Case {
 
     /// Things to tell the user: the trace's warnings and the core's notable status bits.
     pub fn warnings(&self, outcome: &Outcome) -> Vec<String> {
-        let mut w: Vec<String> = match &self.drive {
-            Drive::Trace(t) => t.warnings.clone(),
-            Drive::Cosine(_) => vec![],
-        };
+        let mut w = self.notes.clone();
+        if let Drive::Trace(t) = &self.drive {
+            w.extend(t.warnings.iter().cloned());
+        }
         let o = &self.scenario.spec.options;
         let notes: [(usize, String); 6] = [
             (1, format!("FIELD_HIGH: the true field exceeded {:e} V/m, where the ohmic leakage model stops holding", o.field_threshold_v_per_m)),

@@ -8,11 +8,19 @@
 
 pub mod case;
 mod composed;
+mod csv_lines;
+pub mod effect;
+pub mod input;
+pub mod preflight;
 pub mod presets;
 pub mod registry;
 pub mod scenario;
+mod scenario_drive;
 pub mod scenario_file;
+mod scenario_model;
 pub mod settings;
 pub mod si;
 pub mod trace;
+pub mod trace_features;
+mod trace_rows;
 pub mod waves;

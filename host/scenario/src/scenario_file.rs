@@ -187,13 +187,21 @@ fn unknown_field(name: &str, prefix: &str) -> String {
         2 => format!("expected {} or {}", quoted[0], quoted[1]),
         _ => format!("expected one of {}", quoted.join(", ")),
     };
+    format!(
+        "unknown field `{name}`, {expected}{}",
+        did_you_mean(name, &names)
+    )
+}
+
+/// " (did you mean `x`?)" for the name of `names` closest to `name` (Jaro–Winkler ≥ 0.8), else
+/// nothing: the one suggestion rule of scenario keys and preset names.
+pub fn did_you_mean(name: &str, names: &[&str]) -> String {
     let close = names
         .iter()
         .map(|n| (strsim::jaro_winkler(name, n), *n))
         .filter(|(score, _)| *score >= 0.8)
         .max_by(|a, b| a.0.total_cmp(&b.0));
-    let hint = close.map_or(String::new(), |(_, n)| format!(" (did you mean `{n}`?)"));
-    format!("unknown field `{name}`, {expected}{hint}")
+    close.map_or(String::new(), |(_, n)| format!(" (did you mean `{n}`?)"))
 }
 
 /// A value as serde's messages name it (`integer `5``).
@@ -222,14 +230,10 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
-/// Reads and parses a scenario file.
+/// Reads (`-`: standard input, at most [`crate::preflight::MAX_SCENARIO_BYTES`]) and parses
+/// a scenario file.
 pub fn load(path: &Path) -> Result<Settings, HostError> {
-    let bytes = std::fs::read(path).map_err(|e| HostError::Input {
-        path: path.to_path_buf(),
-        line: None,
-        column: None,
-        message: format!("cannot read the scenario file: {e}"),
-    })?;
+    let bytes = crate::input::read_scenario(path)?;
     parse_bytes(&bytes, path)
 }
 
