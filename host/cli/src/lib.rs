@@ -189,8 +189,10 @@ pub fn emit(out: Option<&Path>, text: &str) -> Result<(), HostError> {
     atomic_write::write_output(out, |w| w.write_all(clean.as_bytes()))
 }
 
-/// Formats a JSON value with a trailing newline.
+/// Formats a JSON value with a trailing newline; a value holding a NaN or ±∞ is refused
+/// ([`deg_sim::finite`]: serde_json would write it as `null`).
 pub fn json_text<T: serde::Serialize>(value: &T) -> Result<String, HostError> {
+    deg_sim::finite::check_report(value, "the JSON report", None)?;
     serde_json::to_string_pretty(value)
         .map(|s| s + "\n")
         .map_err(|e| OutputError::Json(e).into())

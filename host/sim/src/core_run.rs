@@ -31,6 +31,18 @@ pub fn run(
     progress: &Progress,
 ) -> Result<Outcome, HostError> {
     request.check()?;
+    crate::finite::check_scales(request.spec)?;
+    let outcome = run_dispatched(request, precision, progress)?;
+    crate::finite::check_outcome(&outcome, request.spec)?;
+    Ok(outcome)
+}
+
+/// [`run`] on the compiled (T, N) of the request's precision and branch count.
+fn run_dispatched(
+    request: &Request<'_>,
+    precision: Precision,
+    progress: &Progress,
+) -> Result<Outcome, HostError> {
     macro_rules! dispatch {
         ($t:ty; $($n:literal)*) => {
             match request.spec.branches.len() {

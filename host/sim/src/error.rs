@@ -75,6 +75,10 @@ pub enum HostError {
     /// A broken invariant of deg itself (a bug, not bad input): exit status 1.
     #[error("error: internal: {0}")]
     Internal(#[from] InternalError),
+    /// A number that is not finite, or parameters that cannot give finite numbers together
+    /// ([`crate::finite`]): exit status 1.
+    #[error("error: {0}")]
+    Numbers(#[from] crate::finite::NumbersError),
     /// A system call that failed outside any named output: exit status 1.
     #[error("error: {0}")]
     Io(#[from] io::Error),
@@ -111,6 +115,7 @@ impl HostError {
             HostError::Fit(e) => Some(e.to_string()),
             HostError::Compare(e) => Some(e.to_string()),
             HostError::Io(e) => Some(e.to_string()),
+            HostError::Numbers(e) => Some(e.to_string()),
             HostError::During { part, source } => Some(format!("{part}: {source}")),
             HostError::Internal(e) => Some(format!("internal: {e}")),
             HostError::TooManyBranches { .. } | HostError::PointsFailed { .. } => {

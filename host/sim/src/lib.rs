@@ -13,6 +13,8 @@ pub mod core_run;
 pub mod engine;
 pub mod error;
 pub mod failure;
+pub mod finite;
+mod finite_walk;
 pub mod model;
 pub mod progress;
 pub mod record;

@@ -30,6 +30,7 @@ pub fn run_reference(
     progress: &Progress,
 ) -> Result<Outcome, HostError> {
     request.check()?;
+    crate::finite::check_scales(request.spec)?;
     let dt = request.dt_s;
     let mut indices: Vec<u64> = request.grids.iter().flat_map(|g| g.indices()).collect();
     indices.sort_unstable();
@@ -68,11 +69,13 @@ pub fn run_reference(
                 .collect()
         })
         .collect();
-    Ok(Outcome {
+    let outcome = Outcome {
         samples,
         windows: result.windows,
         cycles: vec![],
         flag_counts: [0; 16],
         steps: result.steps as u64,
-    })
+    };
+    crate::finite::check_outcome(&outcome, request.spec)?;
+    Ok(outcome)
 }
