@@ -123,6 +123,11 @@ pub fn execute(a: &ControlArgs) -> Result<(), HostError> {
             note(&format!("wrote {}", file.display()));
         }
     }
+    deg_sim::finite::check_report(
+        &(report(strategy, &totals), &rows),
+        "deg control's report",
+        None,
+    )?;
     let text = match a.format {
         Format::Json => json_text(&report(strategy, &totals))?,
         Format::Csv => rows_csv(&rows),

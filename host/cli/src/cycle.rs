@@ -96,11 +96,13 @@ pub fn execute(a: &CycleArgs) -> Result<(), HostError> {
         &envelope,
         &format!("the window [{}, {}] s", short(t0), short(t1)),
     );
+    let report = CycleJson {
+        metrics: &metrics,
+        envelope,
+    };
+    deg_sim::finite::check_report(&report, "deg cycle's window", Some(&sc.spec))?;
     let text = match a.format {
-        Format::Json => json_text(&CycleJson {
-            metrics: &metrics,
-            envelope,
-        })?,
+        Format::Json => json_text(&report)?,
         Format::Csv => metrics_csv(&metrics),
         Format::Table => {
             let ext = extremes(

@@ -129,6 +129,7 @@ pub fn execute(a: &EnvelopeArgs) -> Result<(), HostError> {
     let path = CyclePath::new(&sc.spec, &outcome.samples[0]);
     let metrics = CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3());
     let report = report(&region, &path, &metrics, margins, (t0, t1));
+    deg_sim::finite::check_report(&report, "deg envelope's report", Some(&sc.spec))?;
     let text = match a.format {
         Format::Json => json_text(&report)?,
         _ => table(&report, &sc.model_summary()),

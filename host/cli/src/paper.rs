@@ -86,6 +86,7 @@ pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
         ..Options::default()
     };
     let r = paper::reproduce(&opts, &Progress::stderr())?;
+    deg_sim::finite::check_report(&r.rows, "deg paper's comparison", None)?;
     let table = format!(
         "Bortot, Denzer, Menzel & Gei (IJSS 2016) reproduced by deg: paper vs deg, rel diff = (deg − paper)/paper\n{}",
         rows::text_table(&r.rows)

@@ -71,7 +71,7 @@ impl ControlTotals {
 }
 
 /// One completed cycle.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct CycleRow {
     /// Start of the cycle (its opening minimum), s.
     pub start_s: f64,

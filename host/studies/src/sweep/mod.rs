@@ -222,8 +222,14 @@ pub fn evaluate(settings: &Settings) -> Result<PointResult, HostError> {
         .fold(f64::INFINITY, f64::min);
     let envelope = CycleEnvelope::from_samples(outcome.samples[0].get(1..).unwrap_or(&[]))
         .ok_or_else(|| HostError::from(deg_sim::error::InternalError::EmptyWindow))?;
+    let metrics = CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3());
+    deg_sim::finite::check_report(
+        &(&metrics, &envelope, min_stress_pa),
+        "the point's window",
+        Some(&sc.spec),
+    )?;
     Ok(PointResult {
-        metrics: CycleMetrics::from_energies(&outcome.windows[0], sc.spec.volume_m3()),
+        metrics,
         min_stress_pa,
         envelope,
         window_s: window.times(case.dt_s()),
