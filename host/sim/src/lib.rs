@@ -10,6 +10,7 @@ pub mod atomic_write;
 pub mod choice;
 pub mod control_run;
 pub mod core_run;
+pub mod cycle_row;
 pub mod engine;
 pub mod error;
 pub mod failure;
