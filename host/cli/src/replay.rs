@@ -9,6 +9,7 @@ use deg_plot::plot::Series;
 use deg_scenario::case::{cycle_windows, Case};
 use deg_scenario::settings::Engine;
 use deg_sim::core_run;
+use deg_sim::cycle_row::battery_sags;
 use deg_sim::error::HostError;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
@@ -108,6 +109,7 @@ pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
             cycle_samples.as_deref(),
         )?;
     }
+    deg_sim::finite::check_report(&rows, "deg replay's cycles", Some(&sc.spec))?;
     let text = match a.format {
         Format::Json => json_text(&rows)?,
         Format::Csv => cycles_csv(&rows),
@@ -162,7 +164,7 @@ fn replay_core(
         .enumerate()
         .map(|(i, c)| CycleRow::new(i + 1, c, volume))
         .collect();
-    Ok((outcome, rows, None))
+    Ok((outcome, judge_rows(case, rows), None))
 }
 
 /// The reference's run of the trace over the cycles the core's detector finds, sampled densely
@@ -208,7 +210,24 @@ fn replay_reference(
         dt,
         sc.spec.volume_m3(),
     );
-    Ok((outcome, rows, dense_samples))
+    Ok((outcome, judge_rows(case, rows), dense_samples))
+}
+
+/// The rows judged against the case's drive: the first one partial if the trace began on a
+/// rise, each one's battery steady or not (docs/model.md §8, η's domain).
+pub fn judge_rows(case: &Case, rows: Vec<CycleRow>) -> Vec<CycleRow> {
+    let exc = case.excitation();
+    let dt = case.dt_s();
+    let hysteresis = case.scenario.spec.options.cycle_hysteresis;
+    let at_start = exc.stretch(0.0);
+    rows.into_iter()
+        .map(|r| {
+            let partial = r.opens_on_a_rise(at_start, hysteresis, dt);
+            let span = (r.start_s, r.start_s + r.duration_s);
+            let sags = battery_sags(|t| exc.battery_v(t), span, dt);
+            r.judged(partial, sags)
+        })
+        .collect()
 }
 
 /// Draws the time series and the loops of the last cycle (of the whole series if none).

@@ -9,18 +9,40 @@ use deg_core::{CycleSummary, Energies};
 use serde::Serialize;
 use std::fmt::Write as _;
 
-/// One detected cycle of a run, for `deg replay`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+/// The largest |ΔU| against E_in + W_mech for which η is reported (docs/model.md §8: η's
+/// domain): above it the cycle did not return the film to its state and η mixes stored with
+/// converted energy.
+pub const STORED_ENERGY_TOLERANCE: f64 = 0.01;
+
+/// The largest variation of the battery voltage over a cycle, against its largest |φo|, for
+/// which η is reported (a sagging or ramping battery changes the invested energy's meaning).
+pub const BATTERY_SAG_TOLERANCE: f64 = 0.01;
+
+/// One detected cycle of a run, for `deg replay`, `deg run --cycles` and `deg compare TRACE`.
+/// Its JSON object, CSV row and table line are the same list of cells ([`CycleRow::cells`]):
+/// `cycle, partial, start_s, duration_s, e_in … w_mech, eta, delta_u, min_stress_pa,
+/// stretch_min, stretch_max` and the envelope's keys; an η that is not defined is `null` in
+/// JSON, an empty cell in CSV and `—` in the table.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleRow {
     /// 1-based cycle number.
     pub cycle: usize,
+    /// A cycle that is not whole: the first one of a trace that starts above its opening
+    /// minimum (docs/replay.md, "Partial cycles").
+    pub partial: bool,
     /// Start (the opening minimum of λ), s.
     pub start_s: f64,
     /// Length, s.
     pub duration_s: f64,
-    /// The energies.
-    #[serde(flatten)]
+    /// The energies (kJ/m³); `metrics.eta` is ΔE/(E_in + W_mech) as computed, reported only
+    /// where [`CycleRow::eta`] says it is defined.
     pub metrics: CycleMetrics,
+    /// ΔU = W_mech − E_C − D_v, kJ/m³: the change of the energy stored in the film (elastic,
+    /// viscous branches and electrostatic) across the cycle, from the membrane's balance
+    /// (docs/model.md §8).
+    pub delta_u: f64,
+    /// The battery voltage varied over the cycle by more than [`BATTERY_SAG_TOLERANCE`].
+    pub battery_sags: bool,
     /// Smallest in-plane nominal stress over the cycle, Pa (< 0: wrinkling).
     pub min_stress_pa: f64,
     /// Smallest stretch of the cycle.
@@ -28,24 +50,136 @@ pub struct CycleRow {
     /// Largest stretch of the cycle.
     pub stretch_max: f64,
     /// The worst margin of each failure mode over the cycle (docs/model.md §13).
-    #[serde(flatten)]
     pub envelope: CycleEnvelope,
 }
 
+/// One cell of a cycle row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    /// A count.
+    Count(usize),
+    /// A yes/no.
+    Flag(bool),
+    /// A number.
+    Number(f64),
+    /// A quantity that is not defined for this row (η outside its domain).
+    Undefined,
+}
+
+impl Serialize for Cell {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match *self {
+            Cell::Count(n) => s.serialize_u64(n as u64),
+            Cell::Flag(b) => s.serialize_bool(b),
+            Cell::Number(x) => s.serialize_f64(x),
+            Cell::Undefined => s.serialize_none(),
+        }
+    }
+}
+
 impl CycleRow {
-    /// A cycle summary (J) as a row (kJ/m³).
+    /// A cycle summary (J) as a row (kJ/m³): whole, with a steady battery.
     pub fn new(cycle: usize, c: &CycleSummary<f64>, volume_m3: f64) -> Self {
+        let metrics = CycleMetrics::from_energies(&c.energies, volume_m3);
         CycleRow {
             cycle,
+            partial: false,
             start_s: c.start_s,
             duration_s: c.duration_s,
-            metrics: CycleMetrics::from_energies(&c.energies, volume_m3),
+            metrics,
+            delta_u: metrics.w_mech - metrics.e_c - metrics.d_viscous,
+            battery_sags: false,
             min_stress_pa: c.min_stress_pa,
             stretch_min: c.stretch_min,
             stretch_max: c.stretch_max,
             envelope: CycleEnvelope::from_summary(c),
         }
     }
+
+    /// The same row judged against its run: partial (see [`CycleRow::opens_on_a_rise`]) and whether the
+    /// battery sagged over it (see [`battery_sags`]).
+    pub fn judged(mut self, partial: bool, battery_sags: bool) -> Self {
+        self.partial = partial;
+        self.battery_sags = battery_sags;
+        self
+    }
+
+    /// η = ΔE/(E_in + W_mech) where it is defined (docs/model.md §8): a whole cycle, W_mech > 0,
+    /// E_in > 0, |ΔU| ≤ [`STORED_ENERGY_TOLERANCE`]·(E_in + W_mech) and a steady battery.
+    pub fn eta(&self) -> Option<f64> {
+        let m = &self.metrics;
+        let invested = m.e_in + m.w_mech;
+        let defined = !self.partial
+            && !self.battery_sags
+            && m.w_mech > 0.0
+            && m.e_in > 0.0
+            && self.delta_u.abs() <= STORED_ENERGY_TOLERANCE * invested;
+        defined.then_some(m.eta)
+    }
+
+    /// Whether this is a trace's partial first cycle: it opens at the trace's start
+    /// (t ≤ dt/2), and the stretch there, `stretch_at_start`, lies above the cycle's smallest
+    /// stretch by more than the detector's `hysteresis` (the trace began on a rise, not at a
+    /// minimum).
+    pub fn opens_on_a_rise(&self, stretch_at_start: f64, hysteresis: f64, dt_s: f64) -> bool {
+        self.start_s <= 0.5 * dt_s && stretch_at_start > self.stretch_min + hysteresis
+    }
+
+    /// The row's cells, named, in output order (the JSON keys, the CSV header).
+    pub fn cells(&self) -> Vec<(&'static str, Cell)> {
+        let mut cells = vec![
+            ("cycle", Cell::Count(self.cycle)),
+            ("partial", Cell::Flag(self.partial)),
+            ("start_s", Cell::Number(self.start_s)),
+            ("duration_s", Cell::Number(self.duration_s)),
+        ];
+        let values = self.metrics.values();
+        cells.extend(
+            KEYS[..9]
+                .iter()
+                .zip(values)
+                .map(|(&k, v)| (k, Cell::Number(v))),
+        );
+        cells.push(("eta", self.eta().map_or(Cell::Undefined, Cell::Number)));
+        cells.push(("delta_u", Cell::Number(self.delta_u)));
+        cells.push(("min_stress_pa", Cell::Number(self.min_stress_pa)));
+        cells.push(("stretch_min", Cell::Number(self.stretch_min)));
+        cells.push(("stretch_max", Cell::Number(self.stretch_max)));
+        let e = self.envelope.values();
+        for (i, (&k, v)) in ENVELOPE_KEYS.iter().zip(e).enumerate() {
+            // min_tension_pa is min_stress_pa, already a cell.
+            if i != 2 {
+                cells.push((k, Cell::Number(v)));
+            }
+        }
+        cells
+    }
+}
+
+impl Serialize for CycleRow {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let cells = self.cells();
+        let mut map = s.serialize_map(Some(cells.len()))?;
+        for (k, v) in &cells {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+/// Whether the battery voltage `battery_v(t)` varies over [t0, t1] (sampled every `dt_s`) by
+/// more than [`BATTERY_SAG_TOLERANCE`] of its largest magnitude there.
+pub fn battery_sags(battery_v: impl Fn(f64) -> f64, (t0, t1): (f64, f64), dt_s: f64) -> bool {
+    let n = ((t1 - t0) / dt_s).round().max(1.0) as u64;
+    let (mut lo, mut hi, mut peak) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for k in 0..=n {
+        let v = battery_v(t0 + (t1 - t0) * k as f64 / n as f64);
+        lo = lo.min(v);
+        hi = hi.max(v);
+        peak = peak.max(v.abs());
+    }
+    hi - lo > BATTERY_SAG_TOLERANCE * peak
 }
 
 /// A cycle summary for the window [t0, t1] s with energies `energies` (J) and the extremes
@@ -81,101 +215,174 @@ pub fn summary_from_samples<'a>(
     c
 }
 
-/// The CSV header of [`cycles_csv`].
+/// The CSV header of [`cycles_csv`]: the names of [`CycleRow::cells`].
 pub fn cycles_csv_header() -> String {
-    format!(
-        "cycle,start_s,duration_s,{},min_stress_pa,stretch_min,stretch_max,{}",
-        KEYS.join(","),
-        ENVELOPE_KEYS[..2].join(",") + "," + &ENVELOPE_KEYS[3..].join(",")
-    )
+    let row = CycleRow::new(
+        0,
+        &summary_from_samples(0.0, 0.0, Energies::default(), [].iter()),
+        1.0,
+    );
+    let names: Vec<&str> = row.cells().iter().map(|c| c.0).collect();
+    names.join(",")
 }
 
-/// Cycles as CSV (energies kJ/m³, η a fraction, stress Pa).
+/// Cycles as CSV (energies kJ/m³, η a fraction, stress Pa): the cells of each row, an
+/// undefined η as an empty cell, `partial` as `true`/`false`.
 pub fn cycles_csv(rows: &[CycleRow]) -> String {
     let mut s = cycles_csv_header();
     s.push('\n');
     for r in rows {
-        let _ = write!(s, "{},{},{}", r.cycle, r.start_s, r.duration_s);
-        for v in r.metrics.values() {
-            let _ = write!(s, ",{v}");
-        }
-        let _ = write!(
-            s,
-            ",{},{},{}",
-            r.min_stress_pa, r.stretch_min, r.stretch_max
-        );
-        let e = &r.envelope;
-        let _ = writeln!(
-            s,
-            ",{},{},{},{}",
-            e.max_field_v_per_m, e.max_field_ratio, e.min_stability_margin, e.max_stretch_ratio
+        let cells: Vec<String> = r
+            .cells()
+            .iter()
+            .map(|(_, c)| match c {
+                Cell::Count(n) => n.to_string(),
+                Cell::Flag(b) => b.to_string(),
+                Cell::Number(x) => x.to_string(),
+                Cell::Undefined => String::new(),
+            })
+            .collect();
+        s.push_str(&cells.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// Cycles as an aligned table with units; a partial cycle's number is marked `*`, an
+/// undefined η is `—`.
+pub fn cycles_table(rows: &[CycleRow]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:>5} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9} {:>10} {:>7} {:>7}{ENVELOPE_HEADER}",
+        "cycle", "start", "T", "E_in", "E_out", "ΔE", "W_mech", "D_v", "η", "ΔU", "min S", "λ_min",
+        "λ_max"
+    );
+    let _ = writeln!(
+        s,
+        "{:>5} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9} {:>10} {:>7} {:>7}{ENVELOPE_UNITS}",
+        "", "[s]", "[s]", "[kJ/m³]", "[kJ/m³]", "[kJ/m³]", "[kJ/m³]", "[kJ/m³]", "[%]", "[kJ/m³]",
+        "[kPa]", "", ""
+    );
+    for r in rows {
+        table_line(&mut s, r);
+    }
+    if rows.iter().any(|r| r.partial) {
+        s.push_str("* partial cycle (docs/replay.md, \"Partial cycles\")\n");
+    }
+    if rows.iter().any(|r| r.eta().is_none()) {
+        s.push_str(
+            "η — : not defined for this cycle (partial, W_mech or E_in <= 0, ΔU not small, or a \
+             varying battery; docs/model.md §8)\n",
         );
     }
     s
 }
 
-/// Cycles as an aligned table with units.
-pub fn cycles_table(rows: &[CycleRow]) -> String {
-    let mut s = String::new();
+fn table_line(s: &mut String, r: &CycleRow) {
+    let m = &r.metrics;
+    let e = &r.envelope;
+    let cycle = format!("{}{}", r.cycle, if r.partial { "*" } else { "" });
+    let eta = r
+        .eta()
+        .map_or("—".to_string(), |x| format!("{:.3}", x * 100.0));
     let _ = writeln!(
         s,
-        "{:>5} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10} {:>7} {:>7}{ENVELOPE_HEADER}",
-        "cycle",
-        "start",
-        "T",
-        "E_in",
-        "E_out",
-        "ΔE",
-        "W_mech",
-        "D_v",
-        "η",
-        "min S",
-        "λ_min",
-        "λ_max"
+        "{cycle:>5} {:>9.3} {:>7.3} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {eta:>8} {:>9.4} {:>10.3} {:>7.4} {:>7.4} {:>8.3} {:>9.4} {:>7.4} {:>9.4}",
+        r.start_s,
+        r.duration_s,
+        m.e_in,
+        m.e_out,
+        m.delta_e,
+        m.w_mech,
+        m.d_viscous,
+        r.delta_u,
+        r.min_stress_pa * 1e-3,
+        r.stretch_min,
+        r.stretch_max,
+        e.max_field_v_per_m * 1e-6,
+        e.max_field_ratio,
+        e.min_stability_margin,
+        e.max_stretch_ratio
     );
-    let _ = writeln!(
-        s,
-        "{:>5} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10} {:>7} {:>7}{ENVELOPE_UNITS}",
-        "",
-        "[s]",
-        "[s]",
-        "[kJ/m³]",
-        "[kJ/m³]",
-        "[kJ/m³]",
-        "[kJ/m³]",
-        "[kJ/m³]",
-        "[%]",
-        "[kPa]",
-        "",
-        ""
-    );
-    for r in rows {
-        let m = &r.metrics;
-        let e = &r.envelope;
-        let _ = writeln!(
-            s,
-            "{:>5} {:>9.3} {:>7.3} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>8.3} {:>10.3} {:>7.4} {:>7.4} {:>8.3} {:>9.4} {:>7.4} {:>9.4}",
-            r.cycle,
-            r.start_s,
-            r.duration_s,
-            m.e_in,
-            m.e_out,
-            m.delta_e,
-            m.w_mech,
-            m.d_viscous,
-            m.eta * 100.0,
-            r.min_stress_pa * 1e-3,
-            r.stretch_min,
-            r.stretch_max,
-            e.max_field_v_per_m * 1e-6,
-            e.max_field_ratio,
-            e.min_stability_margin,
-            e.max_stretch_ratio
-        );
-    }
-    s
 }
 
 /// The failure columns of [`cycles_table`] (min S is already a column).
 const ENVELOPE_HEADER: &str = "    max E max E/E_B   min k max λ/λ_R";
 const ENVELOPE_UNITS: &str = "   [MV/m]       [-]     [-]       [-]";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn summary(e_in: f64, w_mech: f64, e_c: f64, start_s: f64) -> CycleSummary<f64> {
+        let energies = Energies {
+            e_in,
+            e_out: e_in + 0.5 * w_mech,
+            e_c,
+            w_mech,
+            ..Energies::default()
+        };
+        let mut c = summary_from_samples(start_s, start_s + 1.0, energies, [].iter());
+        c.stretch_min = 2.5;
+        c
+    }
+
+    #[test]
+    fn eta_only_where_defined() {
+        let whole = CycleRow::new(1, &summary(1e-3, 2e-3, 2e-3, 1.0), 1e-3);
+        assert!((whole.delta_u).abs() < 1e-12);
+        assert_eq!(whole.eta(), Some(whole.metrics.eta));
+        assert_eq!(whole.judged(true, false).eta(), None, "partial");
+        assert_eq!(whole.judged(false, true).eta(), None, "sagging battery");
+        let no_work = CycleRow::new(2, &summary(1e-3, -1e-4, -1e-4, 1.0), 1e-3);
+        assert_eq!(no_work.eta(), None, "W_mech <= 0");
+        let no_input = CycleRow::new(3, &summary(0.0, 2e-3, 2e-3, 1.0), 1e-3);
+        assert_eq!(no_input.eta(), None, "E_in <= 0");
+        let storing = CycleRow::new(4, &summary(1e-3, 2e-3, 1e-3, 1.0), 1e-3);
+        assert!(
+            (storing.delta_u - 1e-3).abs() < 1e-12,
+            "{}",
+            storing.delta_u
+        );
+        assert_eq!(storing.eta(), None, "ΔU not small");
+    }
+
+    #[test]
+    fn one_list_of_cells_for_json_csv_and_the_table() {
+        let row = CycleRow::new(1, &summary(1e-3, 2e-3, 2e-3, 0.0), 1e-3).judged(true, false);
+        let json = serde_json::to_value(row).unwrap();
+        assert_eq!(json["eta"], serde_json::Value::Null);
+        assert_eq!(json["partial"], true);
+        let keys: Vec<&String> = json.as_object().unwrap().keys().collect();
+        let csv = cycles_csv(&[row]);
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(header.len(), keys.len());
+        let cells: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(cells.len(), header.len());
+        let eta = header.iter().position(|&h| h == "eta").unwrap();
+        assert_eq!(cells[eta], "");
+        let table = cycles_table(&[row]);
+        assert!(table.contains("1*") && table.contains('—'), "{table}");
+    }
+
+    #[test]
+    fn partial_first_cycles_and_sagging_batteries() {
+        let c = summary(1e-3, 2e-3, 2e-3, 0.0);
+        assert!(is_partial(&c, 2.8, 0.01, 1e-3), "starts on a rise");
+        assert!(!is_partial(&c, 2.505, 0.01, 1e-3), "starts at its minimum");
+        let later = summary(1e-3, 2e-3, 2e-3, 3.0);
+        assert!(
+            !is_partial(&later, 2.8, 0.01, 1e-3),
+            "a later cycle is whole"
+        );
+        assert!(!battery_sags(|_| 1000.0, (0.0, 1.0), 1e-3));
+        assert!(battery_sags(|t| 1000.0 - 50.0 * t, (0.0, 1.0), 1e-3));
+        assert!(!battery_sags(|t| 1000.0 - 5.0 * t, (0.0, 1.0), 1e-3));
+        assert!(
+            battery_sags(|t| (2.0 * t).min(1.0) * 1000.0, (0.0, 1.0), 1e-3),
+            "a ramp"
+        );
+    }
+}
