@@ -3,6 +3,7 @@
 //! CSV, JSON and table forms.
 
 use crate::failure::{CycleEnvelope, ENVELOPE_KEYS};
+use crate::number::{decimals, number};
 use crate::record::Sample;
 use crate::report::{CycleMetrics, KEYS};
 use deg_core::{CycleSummary, Energies};
@@ -238,7 +239,7 @@ pub fn cycles_csv(rows: &[CycleRow]) -> String {
             .map(|(_, c)| match c {
                 Cell::Count(n) => n.to_string(),
                 Cell::Flag(b) => b.to_string(),
-                Cell::Number(x) => x.to_string(),
+                Cell::Number(x) => number(*x),
                 Cell::Undefined => String::new(),
             })
             .collect();
@@ -283,27 +284,26 @@ fn table_line(s: &mut String, r: &CycleRow) {
     let m = &r.metrics;
     let e = &r.envelope;
     let cycle = format!("{}{}", r.cycle, if r.partial { "*" } else { "" });
-    let eta = r
-        .eta()
-        .map_or("—".to_string(), |x| format!("{:.3}", x * 100.0));
+    let eta = r.eta().map_or("—".to_string(), |x| decimals(x * 100.0, 3));
+    let d = decimals;
     let _ = writeln!(
         s,
-        "{cycle:>5} {:>9.3} {:>7.3} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {eta:>8} {:>9.4} {:>10.3} {:>7.4} {:>7.4} {:>8.3} {:>9.4} {:>7.4} {:>9.4}",
-        r.start_s,
-        r.duration_s,
-        m.e_in,
-        m.e_out,
-        m.delta_e,
-        m.w_mech,
-        m.d_viscous,
-        r.delta_u,
-        r.min_stress_pa * 1e-3,
-        r.stretch_min,
-        r.stretch_max,
-        e.max_field_v_per_m * 1e-6,
-        e.max_field_ratio,
-        e.min_stability_margin,
-        e.max_stretch_ratio
+        "{cycle:>5} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {eta:>8} {:>9} {:>10} {:>7} {:>7} {:>8} {:>9} {:>7} {:>9}",
+        d(r.start_s, 3),
+        d(r.duration_s, 3),
+        d(m.e_in, 4),
+        d(m.e_out, 4),
+        d(m.delta_e, 4),
+        d(m.w_mech, 4),
+        d(m.d_viscous, 4),
+        d(r.delta_u, 4),
+        d(r.min_stress_pa * 1e-3, 3),
+        d(r.stretch_min, 4),
+        d(r.stretch_max, 4),
+        d(e.max_field_v_per_m * 1e-6, 3),
+        d(e.max_field_ratio, 4),
+        d(e.min_stability_margin, 4),
+        d(e.max_stretch_ratio, 4)
     );
 }
 

@@ -12,9 +12,9 @@
 //! - at the output edge, [`check_report`]: any serde value a command prints, in whatever
 //!   format, is walked for its first non-finite number.
 
-use crate::error::number;
 use crate::finite_walk::first_non_finite;
 use crate::model::{ModelSpec, PaperModel};
+use crate::number::{derived, number};
 use crate::request::Outcome;
 use crate::timeseries;
 use deg_core::{CycleSummary, Energies, ParamField, VACUUM_PERMITTIVITY};
@@ -209,7 +209,7 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
     for c in &outcome.cycles {
         if let Some((name, v)) = cycle_cells(c).find(|c| !c.1.is_finite()) {
             return Err(non_finite(spec, name, v, || {
-                format!("the cycle starting at {} s", number(c.start_s))
+                format!("the cycle starting at {} s", derived(c.start_s))
             }));
         }
     }
@@ -224,7 +224,7 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
             .find(|c| !c.1.is_finite());
         if let Some((name, v)) = bad {
             return Err(non_finite(spec, name, v, || {
-                format!("the state at t = {} s", number(s.t))
+                format!("the state at t = {} s", derived(s.t))
             }));
         }
     }

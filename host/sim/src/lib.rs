@@ -17,6 +17,7 @@ pub mod failure;
 pub mod finite;
 mod finite_walk;
 pub mod model;
+pub mod number;
 pub mod progress;
 pub mod record;
 pub mod reference;
