@@ -51,7 +51,7 @@ pub enum NumbersError {
         "{fields} give {quantity} = {} {unit}, outside [{:e}, {:e}]: each passes its own \
          range but together they are out of the range deg computes in (docs/errors.md, \"Numbers \
          that leave deg\")",
-        number(*value),
+        derived(*value),
         SCALE_RANGE.0,
         SCALE_RANGE.1
     )]
@@ -81,8 +81,8 @@ const SCALE_FIELDS: [ParamField; 9] = [
     ParamField::BatteryMax,
 ];
 
-/// `--flag value unit` of each scale field of `spec` that differs from the paper's VC model
-/// (every one of them if none differs).
+/// `--flag value unit` of each scalar parameter of `spec` that differs from the paper's VC
+/// model (the scale fields if none differs).
 pub fn parameters(spec: &ModelSpec) -> String {
     let strip = |s: &ModelSpec| {
         let mut s = s.clone();
@@ -92,9 +92,10 @@ pub fn parameters(spec: &ModelSpec) -> String {
     let (Some(p), Some(paper)) = (strip(spec), strip(&ModelSpec::paper(PaperModel::Vc))) else {
         return String::from("(not available)");
     };
-    let listed = |all: bool| -> Vec<String> {
-        SCALE_FIELDS
+    let listed = |fields: &[ParamField], all: bool| -> Vec<String> {
+        fields
             .iter()
+            .filter(|f| f.shape() == Some(deg_core::Shape::Scalar))
             .filter_map(|&f| {
                 let v = p.real(f, 0)?;
                 let row = f.param()?;
@@ -103,9 +104,9 @@ pub fn parameters(spec: &ModelSpec) -> String {
             })
             .collect()
     };
-    let changed = listed(false);
+    let changed = listed(ParamField::ALL, false);
     let shown = if changed.is_empty() {
-        listed(true)
+        listed(&SCALE_FIELDS, true)
     } else {
         changed
     };
