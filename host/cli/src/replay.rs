@@ -97,6 +97,11 @@ pub fn execute(a: &ReplayArgs) -> Result<(), HostError> {
     }
     let (outcome, rows, cycle_samples) = replay_case(&case, steps, grids, &progress)?;
     print_warnings(&case, &outcome);
+    let spans: Vec<_> = rows
+        .iter()
+        .map(|r| (r.cycle, r.start_s, r.start_s + r.duration_s, r.envelope))
+        .collect();
+    super::run::warn_envelopes(&spans);
     if let Some(out) = &a.out {
         write_series(Some(out), &outcome.samples[0], sc.spec.branches.len())?;
     }

@@ -7,6 +7,7 @@ use deg_plot::plot::{self, Figures, Series};
 use deg_scenario::case::Case;
 use deg_sim::atomic_write;
 use deg_sim::error::HostError;
+use deg_sim::failure::CycleEnvelope;
 use deg_sim::number::derived;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
@@ -15,7 +16,9 @@ use deg_sim::timeseries;
 use std::path::{Path, PathBuf};
 
 const AFTER: &str = "Output columns (SI): t_s, stretch, battery_v, phi_c_v, node_v, charge_c, \
-capacitance_f, i_diode_a, i_rs_a, i_load_a, stress_1_pa, stress_2_pa, lambda_v_1..N, flags \
+capacitance_f, i_diode_a, i_rs_a, i_load_a, stress_1_pa, stress_2_pa, lambda_v_1..N, \
+field_v_per_m, field_ratio, stability_margin, stretch_ratio (the failure margins, docs/model.md \
+§13; a cycle that crosses a limit is named in a warning on stderr), flags \
 (core status bits: 1 CONDUCTING, 2 FIELD_HIGH, 4 WRINKLING, 8 INPUT_SATURATED, 16 INPUT_INVALID, \
 32 DIODE_NOT_CONVERGED, 64 VISCOUS_SATURATED, 128 CYCLE_CLOSED; 0 for the reference).
 
@@ -178,7 +181,7 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         steps,
         windows: vec![],
         grids,
-        cycles: false,
+        cycles: true,
     };
     let outcome = simulation::run(
         &request,
@@ -188,6 +191,7 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         &Progress::stderr(),
     )?;
     print_warnings(&case, &outcome);
+    warn_cycles(&outcome.cycles);
     write_series(
         a.out.as_deref(),
         &outcome.samples[0],
@@ -209,6 +213,41 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         )?;
     }
     Ok(())
+}
+
+/// A warning on stderr for every limit the detected cycles crossed (the core's per-cycle
+/// envelope, docs/model.md §13): the first cycle that crossed it, with how many did.
+pub fn warn_cycles(cycles: &[deg_core::CycleSummary<f64>]) {
+    let spans: Vec<(usize, f64, f64, CycleEnvelope)> = cycles
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let e = CycleEnvelope::from_summary(c);
+            (i + 1, c.start_s, c.start_s + c.duration_s, e)
+        })
+        .collect();
+    warn_envelopes(&spans);
+}
+
+/// [`warn_cycles`] for (cycle number, start s, end s, envelope) of each cycle.
+pub fn warn_envelopes(cycles: &[(usize, f64, f64, CycleEnvelope)]) {
+    let mut seen: Vec<(String, usize)> = Vec::new();
+    for (n, t0, t1, envelope) in cycles {
+        let span = format!("cycle {n} [{}, {}] s", derived(*t0), derived(*t1));
+        for w in envelope.warnings(&span) {
+            let flag = w.split(':').next().unwrap_or("").to_string();
+            match seen.iter_mut().find(|s| s.0.starts_with(&flag)) {
+                Some(s) => s.1 += 1,
+                None => seen.push((w, 1)),
+            }
+        }
+    }
+    for (w, n) in seen {
+        super::note(&format!(
+            "warning: {w} (crossed in {n} of {} cycles)",
+            cycles.len()
+        ));
+    }
 }
 
 /// "core (f64)" or "reference".

@@ -38,7 +38,8 @@ pub struct Sample {
 
 impl Sample {
     /// The real columns of `deg run`'s time series in their order (t_s … stress_2_pa, then
-    /// lambda_v_1..N; [`crate::timeseries::header`] names them): one list for the CSV and the
+    /// lambda_v_1..N, then the state's failure margins field_v_per_m, field_ratio,
+    /// stability_margin, stretch_ratio; [`crate::timeseries::header`] names them): one list for the CSV and the
     /// Python binding's arrays.
     pub fn columns(&self) -> impl Iterator<Item = f64> + '_ {
         [
@@ -57,5 +58,11 @@ impl Sample {
         ]
         .into_iter()
         .chain(self.viscous_stretch.iter().copied())
+        .chain([
+            self.margins.field_v_per_m,
+            self.margins.field_ratio,
+            self.margins.stability_margin,
+            self.margins.stretch_ratio,
+        ])
     }
 }

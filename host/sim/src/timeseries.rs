@@ -1,7 +1,8 @@
 //! The time-series CSV of `deg run` and `deg replay`: one row per sample, SI units, the unit in
 //! each column name. Columns: `t_s, stretch, battery_v, phi_c_v, node_v, charge_c,
 //! capacitance_f, i_diode_a, i_rs_a, i_load_a, stress_1_pa, stress_2_pa, lambda_v_1 … lambda_v_N,
-//! flags` (the core's status bits as an integer: 1 CONDUCTING, 2 FIELD_HIGH, 4 WRINKLING,
+//! field_v_per_m, field_ratio, stability_margin, stretch_ratio, flags` (the failure margins of
+//! docs/model.md §13, then the core's status bits as an integer: 1 CONDUCTING, 2 FIELD_HIGH, 4 WRINKLING,
 //! 8 INPUT_SATURATED, 16 INPUT_INVALID, 32 DIODE_NOT_CONVERGED, 64 VISCOUS_SATURATED,
 //! 128 CYCLE_CLOSED; always 0 for the reference).
 
@@ -21,6 +22,15 @@ pub const FLAG_NAMES: [(u16, &str); 8] = [
     (128, "CYCLE_CLOSED"),
 ];
 
+/// The state's failure margins after the viscous stretches (docs/model.md §13): |E| in V/m,
+/// E/E_B, the stability margin 1 − k_el/k_mech and λ/λ_R, dimensionless.
+pub const MARGIN_COLUMNS: [&str; 4] = [
+    "field_v_per_m",
+    "field_ratio",
+    "stability_margin",
+    "stretch_ratio",
+];
+
 /// The header row for `branches` Maxwell branches.
 pub fn header(branches: usize) -> String {
     let mut h = String::from(
@@ -28,6 +38,10 @@ pub fn header(branches: usize) -> String {
     );
     for i in 1..=branches {
         h.push_str(&format!(",lambda_v_{i}"));
+    }
+    for m in MARGIN_COLUMNS {
+        h.push(',');
+        h.push_str(m);
     }
     h.push_str(",flags");
     h
@@ -72,6 +86,6 @@ mod tests {
         let h = lines.next().unwrap().split(',').count();
         let row = lines.next().unwrap();
         assert_eq!(row.split(',').count(), h);
-        assert!(row.ends_with(",2,2.1,5"), "{row}");
+        assert!(row.ends_with(",2,2.1,0,0,0,0,5"), "{row}");
     }
 }
