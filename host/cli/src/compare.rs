@@ -276,24 +276,27 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
     let _ = writeln!(s, "compared   {n} cycle(s) in [{t0}, {t1}] s\n");
     let _ = writeln!(
         s,
-        "{:<8} {:<6} {:>12} {:>12} {:>10}",
-        "quantity", "unit", "core", "reference", "rel. error"
+        "{:<8} {:<6} {:>12} {:>12} {:>10} {:>6}",
+        "quantity", "unit", "core", "reference", "rel. error", "cycle"
     );
     let values = |c: &deg_sim::report::CycleMetrics| c.values();
     for (i, ((symbol, _, unit), err)) in LABELS.iter().zip(cmp.cycle.values()).enumerate() {
         // The cycle where this quantity's error is largest.
+        // The cycle where this quantity's error is largest: core, reference and error of a
+        // row all come from it, and the row names it.
         let worst = cmp
             .cycles
             .iter()
-            .max_by(|a, b| a.rel_err.values()[i].total_cmp(&b.rel_err.values()[i]));
-        let (c, r) = worst.map_or((f64::NAN, f64::NAN), |w| {
-            (values(&w.core)[i], values(&w.reference)[i])
-        });
+            .enumerate()
+            .max_by(|a, b| a.1.rel_err.values()[i].total_cmp(&b.1.rel_err.values()[i]));
+        let Some((k, w)) = worst else { continue };
+        let (c, r) = (values(&w.core)[i], values(&w.reference)[i]);
         let _ = writeln!(
             s,
-            "{symbol:<8} {unit:<6} {:>12} {:>12} {err:>10.2e}",
+            "{symbol:<8} {unit:<6} {:>12} {:>12} {err:>10.2e} {:>6}",
             format_metric(i, c),
-            format_metric(i, r)
+            format_metric(i, r),
+            k + 1
         );
     }
     let w = &cmp.waveform;
@@ -305,7 +308,10 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
         let _ = writeln!(s, "{name:<8} {v:>10.2e}");
     }
     if n > 1 {
-        let _ = writeln!(s, "\n(energy errors: the largest over the {n} cycles)");
+        let _ = writeln!(
+            s,
+            "\n(each row: the cycle, numbered from the first compared, where that quantity's error is largest)"
+        );
     }
     let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
     s

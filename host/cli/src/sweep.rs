@@ -283,12 +283,13 @@ fn finish(a: &SweepArgs, x: &SweepAxis, points: &[sweep::Point]) -> Result<(), H
         .filter_map(|p| {
             p.result.as_ref().err().map(|e| match p.y {
                 Some(y) => format!(
-                    "{} = {}, {} = {y}: {e}",
+                    "{} = {}, {} = {}: {e}",
                     x.param.name(),
-                    p.x,
-                    a.y.as_ref().map_or("", |a| a.param.name())
+                    deg_sim::number::number(p.x),
+                    a.y.as_ref().map_or("", |a| a.param.name()),
+                    deg_sim::number::number(y)
                 ),
-                None => format!("{} = {}: {e}", x.param.name(), p.x),
+                None => format!("{} = {}: {e}", x.param.name(), deg_sim::number::number(p.x)),
             })
         })
         .collect();

@@ -31,8 +31,8 @@ const SCALE_RANGE: (f64, f64) = (1e-150, 1e150);
 pub enum NumbersError {
     /// A quantity of a run or report that is NaN or ±∞.
     #[error(
-        "{quantity} is {} in {place}; no output was written (every number deg writes is \
-         finite). The model's parameters: {parameters}. Each passes its own range; together they \
+        "{quantity} is {} in {place} (every number deg writes is finite, so this is refused \
+         rather than written). The model's parameters: {parameters}. Each passes its own range; together they \
          leave the range of f64 arithmetic or of the model (docs/errors.md, \"Numbers that leave deg\")",
         number(*value)
     )]
