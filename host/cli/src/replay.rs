@@ -219,7 +219,7 @@ fn replay_reference(
 }
 
 /// The rows judged against the case's drive: the first one partial if the trace began on a
-/// rise, each one's battery steady or not (docs/model.md §8, η's domain).
+/// rise, each one's battery steady or not (docs/model.md §6.6, η's domain).
 pub fn judge_rows(case: &Case, rows: Vec<CycleRow>) -> Vec<CycleRow> {
     let exc = case.excitation();
     let dt = case.dt_s();

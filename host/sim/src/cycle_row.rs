@@ -10,7 +10,7 @@ use deg_core::{CycleSummary, Energies};
 use serde::Serialize;
 use std::fmt::Write as _;
 
-/// The largest |ΔU| against E_in + W_mech for which η is reported (docs/model.md §8: η's
+/// The largest |ΔU| against E_in + W_mech for which η is reported (docs/model.md §6.6: η's
 /// domain): above it the cycle did not return the film to its state and η mixes stored with
 /// converted energy.
 pub const STORED_ENERGY_TOLERANCE: f64 = 0.01;
@@ -40,7 +40,7 @@ pub struct CycleRow {
     pub metrics: CycleMetrics,
     /// ΔU = W_mech − E_C − D_v, kJ/m³: the change of the energy stored in the film (elastic,
     /// viscous branches and electrostatic) across the cycle, from the membrane's balance
-    /// (docs/model.md §8).
+    /// (docs/model.md §6.6).
     pub delta_u: f64,
     /// The battery voltage varied over the cycle by more than [`BATTERY_SAG_TOLERANCE`].
     pub battery_sags: bool,
@@ -105,7 +105,7 @@ impl CycleRow {
         self
     }
 
-    /// η = ΔE/(E_in + W_mech) where it is defined (docs/model.md §8): a whole cycle, W_mech > 0,
+    /// η = ΔE/(E_in + W_mech) where it is defined (docs/model.md §6.6): a whole cycle, W_mech > 0,
     /// E_in > 0, |ΔU| ≤ [`STORED_ENERGY_TOLERANCE`]·(E_in + W_mech) and a steady battery.
     pub fn eta(&self) -> Option<f64> {
         let m = &self.metrics;
@@ -274,7 +274,7 @@ pub fn cycles_table(rows: &[CycleRow]) -> String {
     if rows.iter().any(|r| r.eta().is_none()) {
         s.push_str(
             "η — : not defined for this cycle (partial, W_mech or E_in <= 0, ΔU not small, or a \
-             varying battery; docs/model.md §8)\n",
+             varying battery; docs/model.md §6.6)\n",
         );
     }
     s
@@ -369,12 +369,15 @@ mod tests {
 
     #[test]
     fn partial_first_cycles_and_sagging_batteries() {
-        let c = summary(1e-3, 2e-3, 2e-3, 0.0);
-        assert!(is_partial(&c, 2.8, 0.01, 1e-3), "starts on a rise");
-        assert!(!is_partial(&c, 2.505, 0.01, 1e-3), "starts at its minimum");
-        let later = summary(1e-3, 2e-3, 2e-3, 3.0);
+        let c = CycleRow::new(1, &summary(1e-3, 2e-3, 2e-3, 0.0), 1e-3);
+        assert!(c.opens_on_a_rise(2.8, 0.01, 1e-3), "starts on a rise");
         assert!(
-            !is_partial(&later, 2.8, 0.01, 1e-3),
+            !c.opens_on_a_rise(2.505, 0.01, 1e-3),
+            "starts at its minimum"
+        );
+        let later = CycleRow::new(2, &summary(1e-3, 2e-3, 2e-3, 3.0), 1e-3);
+        assert!(
+            !later.opens_on_a_rise(2.8, 0.01, 1e-3),
             "a later cycle is whole"
         );
         assert!(!battery_sags(|_| 1000.0, (0.0, 1.0), 1e-3));
