@@ -23,7 +23,7 @@ use serde::Serialize;
 /// The smallest and largest magnitude accepted for V0 and C0: numbers whose square and
 /// inverse square are normal f64 numbers (a step multiplies and divides by them and by
 /// energies of their size).
-const SCALE_RANGE: (f64, f64) = (1e-150, 1e150);
+pub const SCALE_RANGE: (f64, f64) = (1e-150, 1e150);
 
 /// A number that would have left deg but is not finite, or parameters that cannot give
 /// finite numbers together.
