@@ -10,9 +10,12 @@
 pub mod choice;
 pub mod control_run;
 pub mod core_run;
+pub mod cycle_row;
 pub mod engine;
 pub mod error;
 pub mod failure;
+pub mod finite;
+mod finite_walk;
 pub mod model;
 pub mod number;
 pub mod output;
