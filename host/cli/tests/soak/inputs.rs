@@ -49,68 +49,67 @@ pub const EXISTING: &[&str] = &[
     "dangling.csv",
 ];
 
-/// An output name: new (plain, with extensions a figure could take), existing, special, or
-/// a name the file system cannot hold.
+/// Output names that are valid for a tame case.
+const TAME_OUT: &[&str] = &[
+    "new.csv",
+    "new.json",
+    "out",
+    "exist.csv",
+    "-",
+    "dir/new.csv",
+];
+const TAME_PLOT: &[&str] = &["plots/", "plots/fig", "dir", "plots1/"];
+
+/// Output names of every kind: new ones (with the extensions a figure could take), existing
+/// ones, inputs, missing directories, `-`, empty, `.`, trailing slashes.
+const ANY_OUT: &[&str] = &[
+    "new.csv",
+    "new.json",
+    "out",
+    "new.png",
+    "new.svg",
+    "new.toml",
+    "plots/",
+    "plots",
+    "plots/fig",
+    "plots/fig.png",
+    "fig.svg",
+    "fig.png",
+    "missing/x.csv",
+    "dir/",
+    "dir",
+    "dir/x.csv",
+    "-",
+    "",
+    ".",
+    "..",
+    "new.csv/",
+    "exist.csv/x",
+    "new dir name é.csv",
+    "trace0.csv",
+    "scen0.toml",
+    "data.csv",
+    "linkdir/inner.csv",
+];
+
+/// An output name: new, existing, special, or one the file system cannot hold.
 pub fn target_name(rng: &mut Rng, mode: Mode, is_plot: bool) -> String {
     if rng.tame && rng.percent(90) {
-        let plain: &[&str] = if is_plot {
-            &["plots/", "plots/fig", "dir", "plots1/"]
-        } else {
-            &[
-                "new.csv",
-                "new.json",
-                "out",
-                "exist.csv",
-                "-",
-                "dir/new.csv",
-            ]
-        };
-        return rng.pick(plain).to_string();
+        return rng
+            .pick(if is_plot { TAME_PLOT } else { TAME_OUT })
+            .to_string();
     }
-    let mut names: Vec<String> = [
-        "new.csv",
-        "new.json",
-        "out",
-        "new.png",
-        "new.svg",
-        "new.toml",
-        "plots/",
-        "plots",
-        "plots/fig",
-        "plots/fig.png",
-        "fig.svg",
-        "fig.png",
-        "missing/x.csv",
-        "dir/",
-        "dir",
-        "dir/x.csv",
-        "-",
-        "",
-        ".",
-        "..",
-        "new.csv/",
-        "exist.csv/x",
-        "new dir name é.csv",
-        "trace.csv",
-        "scen.toml",
-        "data.csv",
-        "linkdir/inner.csv",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
+    if is_plot && rng.percent(30) {
+        return format!("plots{}/", rng.below(3));
+    }
+    let mut names: Vec<String> = ANY_OUT.iter().map(|s| s.to_string()).collect();
     names.extend(EXISTING.iter().map(|s| s.to_string()));
     names.push("x".repeat(300));
     names.push(format!("{}/a.csv", "d".repeat(200)));
     if mode == Mode::Spawn {
         names.push("fifo.csv".into());
     }
-    let name = rng.pick(&names).clone();
-    if is_plot && rng.percent(30) {
-        format!("plots{}/", rng.below(3))
-    } else {
-        name
-    }
+    rng.pick(&names).clone()
 }
 
 /// The name of an input file for `role` (a flag or positional id), its content generated
@@ -156,34 +155,35 @@ pub fn parts(rng: &mut Rng, inputs: &mut Inputs) -> Vec<String> {
     names
 }
 
-/// A stretch trace: a header of known, odd or missing columns, then rows of a cosine (or
-/// odd values), short and cheap in process; sometimes long or damaged when spawned.
+/// A trace's header: the known columns, or odd, missing or misspelt ones.
+fn trace_header(rng: &mut Rng) -> &'static str {
+    const TAME: &[&str] = &["time_s,stretch", "time_s,stretch,battery_v"];
+    const ANY: &[&str] = &[
+        "time_s,stretch",
+        "time_s,stretch,battery_v",
+        "stretch,time_s",
+        "t,lambda",
+        "time_s,stretch,extra",
+        "time_s",
+        "",
+        "\u{feff}time_s,stretch",
+        "time_s;stretch",
+    ];
+    let pool = if rng.tame { TAME } else { ANY };
+    pool[rng.below(pool.len())]
+}
+
+/// A stretch trace: a header, then rows of a cosine (or odd values), short and cheap in
+/// process; sometimes long or damaged when spawned.
 pub fn trace_text(rng: &mut Rng, mode: Mode) -> Vec<u8> {
-    let tame: &[&str] = &["time_s,stretch", "time_s,stretch,battery_v"];
-    let header = *rng.pick(if rng.tame {
-        tame
-    } else {
-        &[
-            "time_s,stretch",
-            "time_s,stretch",
-            "time_s,stretch,battery_v",
-            "time_s,stretch,battery_v",
-            "stretch,time_s",
-            "t,lambda",
-            "time_s,stretch,extra",
-            "time_s",
-            "",
-            "\u{feff}time_s,stretch",
-            "time_s;stretch",
-        ]
-    });
+    let header = trace_header(rng);
     let rows = if rng.tame {
         *rng.pick(&[50usize, 100, 200, 400])
     } else {
         *rng.pick(&[0usize, 1, 2, 3, 5, 20, 50, 100, 200, 400])
     };
     let dt = *rng.pick(&[0.01, 0.005, 0.02, 0.05, 0.1, 0.001]);
-    let span_scale = if mode == Mode::Spawn && rng.percent(10) {
+    let span = if mode == Mode::Spawn && rng.percent(10) {
         1e4
     } else {
         1.0
@@ -195,23 +195,16 @@ pub fn trace_text(rng: &mut Rng, mode: Mode) -> Vec<u8> {
     );
     let start = *rng.pick(&[0.0, 0.0, 0.3, 5.0, -1.0]);
     let newline = if rng.percent(5) { "\r\n" } else { "\n" };
-    let mut text = String::from(header);
-    text.push_str(newline);
     let columns = header.matches([',', ';']).count() + 1;
+    let mut text = format!("{header}{newline}");
     for i in 0..rows {
-        let t = start + i as f64 * dt * span_scale;
+        let t = start + i as f64 * dt * span;
         let s = lo - amp * (2.0 * std::f64::consts::PI * f * t).cos();
         let mut row = vec![format!("{t:.6}"), format!("{s:.6}")];
         if columns > 2 {
             row.push(format!("{}", rng.pick(&[1000.0, 500.0, 1000.0, 0.0, -5.0])));
         }
-        if !rng.tame && rng.percent(2) {
-            let k = rng.below(row.len());
-            row[k] = values::number(rng);
-        }
-        if !rng.tame && rng.percent(1) {
-            row.pop();
-        }
+        damage_row(rng, &mut row);
         text.push_str(&row.join(","));
         text.push_str(newline);
     }
@@ -225,6 +218,20 @@ pub fn trace_text(rng: &mut Rng, mode: Mode) -> Vec<u8> {
         bytes.truncate(rng.below(bytes.len() + 1));
     }
     bytes
+}
+
+/// Now and then (not in a tame case) a field replaced by an odd number, or one dropped.
+fn damage_row(rng: &mut Rng, row: &mut Vec<String>) {
+    if rng.tame {
+        return;
+    }
+    if rng.percent(2) {
+        let k = rng.below(row.len());
+        row[k] = values::number(rng);
+    }
+    if rng.percent(1) {
+        row.pop();
+    }
 }
 
 /// A scenario file: a few registry keys (as tables or dotted keys) with values of every

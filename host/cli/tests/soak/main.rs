@@ -157,20 +157,27 @@ fn report(found: &Findings, seed: u64) {
     println!("soak: ok");
 }
 
-/// The in-process cases, with a watchdog that aborts on one that does not end.
-fn in_process_phase(cfg: &Config, tmp: &Path) -> (Findings, Duration) {
-    static CURRENT: AtomicU64 = AtomicU64::new(u64::MAX);
-    static STARTED_MS: AtomicU64 = AtomicU64::new(0);
-    let origin = Instant::now();
-    let seed = cfg.seed;
+/// The in-process case now running (`u64::MAX`: none) and when it started (ms after the
+/// phase began), for the watchdog.
+static CURRENT: AtomicU64 = AtomicU64::new(u64::MAX);
+static STARTED_MS: AtomicU64 = AtomicU64::new(0);
+
+/// Aborts the soak when an in-process case runs over [`IN_PROCESS_LIMIT`] (its work was not
+/// bounded), naming it on the soak's own stdout (a copy of the descriptor: the case's stdout
+/// is redirected while it runs).
+fn watchdog(seed: u64, origin: Instant) {
+    use std::io::Write;
+    use std::os::fd::FromRawFd;
+    // SAFETY: a new descriptor for this process's stdout, owned by the File from here on.
+    let mut out = unsafe { std::fs::File::from_raw_fd(libc::dup(1)) };
     std::thread::spawn(move || loop {
         std::thread::sleep(Duration::from_secs(1));
         let case = CURRENT.load(Ordering::SeqCst);
         let since = origin.elapsed().as_millis() as u64 - STARTED_MS.load(Ordering::SeqCst);
         if case != u64::MAX && since > IN_PROCESS_LIMIT.as_millis() as u64 {
-            let mut rng = Rng::for_case(seed, case);
-            let c = gen::case(&mut rng, Mode::InProcess);
-            println!(
+            let c = gen::case(&mut Rng::for_case(seed, case), Mode::InProcess);
+            let _ = writeln!(
+                out,
                 "soak: in-process case {case} ran over {IN_PROCESS_LIMIT:?}: deg {} \
                  [DEG_SOAK_SEED={seed} DEG_SOAK_CASE={case}]",
                 quoted(&c.args)
@@ -178,23 +185,27 @@ fn in_process_phase(cfg: &Config, tmp: &Path) -> (Findings, Duration) {
             std::process::abort();
         }
     });
+}
+
+fn env_filter<T: std::str::FromStr>(name: &str) -> Option<T> {
+    std::env::var(name).ok().and_then(|v| v.parse().ok())
+}
+
+/// The in-process cases, under the watchdog.
+fn in_process_phase(cfg: &Config, tmp: &Path) -> (Findings, Duration) {
+    let origin = Instant::now();
+    watchdog(cfg.seed, origin);
     let mut sandbox = Sandbox::new(tmp.join("in-process"), false);
     let io = tmp.join("io");
     std::fs::create_dir_all(&io).expect("io directory");
     std::env::set_current_dir(&sandbox.root).expect("into the sandbox");
     let mut found = Findings::default();
-    let start = Instant::now();
-    // DEG_SOAK_SHOW=STATUS prints each case that ends with that status and its last message.
-    let show = std::env::var("DEG_SOAK_SHOW")
-        .ok()
-        .and_then(|v| v.parse::<i32>().ok());
-    // DEG_SOAK_SLOW=MS prints each case that took longer than that (CPU time).
-    let slow = std::env::var("DEG_SOAK_SLOW")
-        .ok()
-        .and_then(|v| v.parse::<u64>().ok());
+    // DEG_SOAK_SHOW=STATUS prints each case that ends with that status and its last message;
+    // DEG_SOAK_SLOW=MS each case that took longer than that (CPU time).
+    let show: Option<i32> = env_filter("DEG_SOAK_SHOW");
+    let slow: Option<u128> = env_filter("DEG_SOAK_SLOW");
     for i in 0..cfg.cases {
-        let mut rng = Rng::for_case(cfg.seed, i);
-        let case = gen::case(&mut rng, Mode::InProcess);
+        let case = gen::case(&mut Rng::for_case(cfg.seed, i), Mode::InProcess);
         sandbox.reset(&case.inputs);
         let before = sandbox.snapshot();
         STARTED_MS.store(origin.elapsed().as_millis() as u64, Ordering::SeqCst);
@@ -206,28 +217,22 @@ fn in_process_phase(cfg: &Config, tmp: &Path) -> (Findings, Duration) {
         if after == before {
             sandbox.untouched(&case.inputs);
         }
-        if slow.is_some_and(|ms| run.time.as_millis() as u64 > ms) {
-            println!(
-                "soak: case {i} took {:?} CPU: deg {}",
-                run.time,
-                quoted(&case.args)
-            );
-        }
-        if show.is_some_and(|c| run.code == Some(c)) {
+        if slow.is_some_and(|ms| run.time.as_millis() > ms)
+            || show.is_some_and(|c| run.code == Some(c))
+        {
             let err = String::from_utf8_lossy(&run.stderr);
-            let last = err
-                .lines()
-                .rfind(|l| !l.starts_with("For more"))
-                .unwrap_or("");
+            let last = err.lines().rfind(|l| !l.starts_with("For more"));
             println!(
-                "soak: case {i} ({}): deg {}\n  {last}",
-                rng.tame,
-                quoted(&case.args)
+                "soak: case {i} ({:?} CPU, exit {:?}): deg {}\n  {}",
+                run.time,
+                run.code,
+                quoted(&case.args),
+                last.unwrap_or("")
             );
         }
         found.add(Mode::InProcess, i, &case, &run, problems);
     }
-    (found, start.elapsed())
+    (found, origin.elapsed())
 }
 
 /// Seeds of the spawn phase differ from the in-process ones.
