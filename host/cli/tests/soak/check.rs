@@ -85,6 +85,18 @@ pub fn judge(
             ));
         }
     }
+    let mut wrote: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("deg: wrote "))
+        .collect();
+    wrote.sort_unstable();
+    if let Some(twice) = wrote.windows(2).find(|w| w[0] == w[1]) {
+        out.push(problem(
+            "plots",
+            "one file written twice by a run",
+            twice[0],
+        ));
+    }
     files(root, case, before, after, run, &mut out);
     if run.code == Some(0) {
         if let Some(bad) = non_finite(&String::from_utf8_lossy(&run.stdout)) {
@@ -108,7 +120,8 @@ fn files(
     run: &Run,
     out: &mut Vec<Problem>,
 ) {
-    for path in after.keys() {
+    // A child killed at the timeout (SIGKILL) cannot clean up: its temporaries are no finding.
+    for path in after.keys().filter(|_| !run.timed_out) {
         let name = path
             .file_name()
             .map(|n| n.to_string_lossy())
