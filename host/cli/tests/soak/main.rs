@@ -197,7 +197,7 @@ fn watchdog(seed: u64, origin: Instant) {
     use std::io::Write;
     use std::os::fd::FromRawFd;
     // SAFETY: a new descriptor for this process's stdout, owned by the File from here on.
-    let mut out = unsafe { std::fs::File::from_raw_fd(libc::dup(1)) };
+    let mut out = unsafe { std::fs::File::from_raw_fd(libc::fcntl(1, libc::F_DUPFD_CLOEXEC, 0)) };
     std::thread::spawn(move || loop {
         std::thread::sleep(Duration::from_secs(1));
         let case = CURRENT.load(Ordering::SeqCst);

@@ -24,10 +24,11 @@ impl Redirect {
         ];
         let mut saved = [0; 3];
         for (fd, file) in files.iter().enumerate() {
-            // SAFETY: dup and dup2 on descriptors this process owns; the saved copies are
+            // SAFETY: fcntl (a close-on-exec copy, so that spawned children do not inherit it) and
+            // dup2 on descriptors this process owns; the saved copies are
             // restored and closed in drop.
             unsafe {
-                saved[fd] = libc::dup(fd as i32);
+                saved[fd] = libc::fcntl(fd as i32, libc::F_DUPFD_CLOEXEC, 0);
                 assert!(saved[fd] >= 0, "dup");
                 assert!(libc::dup2(file.as_raw_fd(), fd as i32) >= 0, "dup2");
             }
