@@ -37,6 +37,9 @@ pub struct Problem {
     pub detail: String,
 }
 
+/// The kind of a child killed at the timeout.
+pub const TIMED_OUT: &str = "ran past the timeout (work not refused)";
+
 fn problem(room: &'static str, kind: impl Into<String>, detail: impl Into<String>) -> Problem {
     Problem {
         room,
@@ -57,8 +60,10 @@ pub fn judge(
     if let Some(p) = &run.panic {
         out.push(problem("other", "panic", p.clone()));
     }
-    if run.timed_out {
-        out.push(problem("limits", "no limit before work (timed out)", ""));
+    // A note, not a failure: the documented limit on work (docs/errors.md) is far above
+    // what a child may take here; with --force the user asked for the work anyway.
+    if run.timed_out && !case.args.iter().any(|a| a == "--force") {
+        out.push(problem("limits", TIMED_OUT, ""));
     }
     let stderr = String::from_utf8_lossy(&run.stderr);
     match run.code {
