@@ -139,11 +139,11 @@ fn files(
             ));
         }
     }
-    // deg compare's exceeded --max-rel-err is a completed run that reports its verdict with
-    // status 1 after writing its outputs (docs/errors.md §7).
-    let ok = run.code == Some(0)
-        || run.code == Some(1)
-            && String::from_utf8_lossy(&run.stderr).contains("exceeds --max-rel-err");
+    // Two failures are verdicts on complete outputs, which they keep (docs/errors.md §8):
+    // deg compare's exceeded --max-rel-err and a sweep's failed points.
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    let verdict = stderr.contains("exceeds --max-rel-err") || stderr.contains(" points failed");
+    let ok = run.code == Some(0) || run.code == Some(1) && verdict;
     for (path, was) in before {
         match after.get(path) {
             Some(now) if now == was => {}
@@ -159,7 +159,9 @@ fn files(
         if before.contains_key(path) && before.get(path) == Some(now) {
             continue;
         }
-        if !before.contains_key(path) && !ok && !run.signalled && !is_temporary(path) {
+        // A directory --plot DIR/ created stays, empty, after a failed run (documented).
+        let dir = matches!(now, Entry::Dir { .. });
+        if !before.contains_key(path) && !ok && !run.signalled && !is_temporary(path) && !dir {
             out.push(problem(
                 "outputs",
                 "a failed run left a new file",

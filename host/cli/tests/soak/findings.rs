@@ -68,7 +68,12 @@ impl Findings {
                 count: 0,
                 mode,
                 index,
-                args: quoted(&case.args),
+                args: case
+                    .env
+                    .iter()
+                    .map(|(k, v)| format!("{k}={v} "))
+                    .chain([quoted(&case.args)])
+                    .collect(),
                 detail: p.detail.chars().take(400).collect(),
             });
             f.count += 1;

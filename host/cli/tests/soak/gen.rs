@@ -27,6 +27,9 @@ pub struct Case {
     pub inputs: Inputs,
     /// Standard input (spawned runs only).
     pub stdin: Vec<u8>,
+    /// Environment of a spawned run: now and then a limit on the bytes its outputs may
+    /// write, as on a full disk (`DEG_TEST_WRITE_LIMIT`, docs/errors.md §8).
+    pub env: Vec<(String, String)>,
     /// The output targets named by the arguments (`--out`, `--plot`).
     pub targets: Vec<String>,
 }
@@ -338,16 +341,21 @@ fn finish(
         3 => args.push("stray".into()),
         _ => {}
     }
-    let stdin = if mode == Mode::Spawn {
-        inputs::trace_text(rng, mode)
-    } else {
-        Vec::new()
+    let (stdin, mut env) = (Vec::new(), Vec::new());
+    if mode == Mode::Spawn && rng.percent(8) {
+        let bytes = rng.pick(&["0", "1", "100", "1000", "10000", "100000", "1000000"]);
+        env.push(("DEG_TEST_WRITE_LIMIT".to_string(), bytes.to_string()));
+    }
+    let stdin = match mode {
+        Mode::Spawn => inputs::trace_text(rng, mode),
+        Mode::InProcess => stdin,
     };
     Case {
         args,
         inputs,
         stdin,
         targets,
+        env,
     }
 }
 

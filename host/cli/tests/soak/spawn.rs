@@ -46,6 +46,7 @@ pub fn interrupted_case(rng: &mut Rng, case: &mut Case) -> Interrupt {
 pub fn run(dir: &Path, case: &Case, timeout: Duration, interrupt: Option<Interrupt>) -> Run {
     let mut child = Command::new(DEG)
         .args(&case.args)
+        .envs(case.env.iter().map(|(k, v)| (k, v)))
         .current_dir(dir)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
