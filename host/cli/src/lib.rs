@@ -132,8 +132,7 @@ pub enum Format {
 /// with status 2, on a usage error it detects, and 0 for --help and --version).
 pub fn main() -> i32 {
     let cli = Cli::parse();
-    QUIET.store(cli.quiet, Ordering::Relaxed);
-    match execute(&cli.command) {
+    match run(&cli) {
         Ok(()) => 0,
         Err(e) => {
             eprintln!("deg: {e}");
@@ -143,6 +142,14 @@ pub fn main() -> i32 {
             e.exit_code()
         }
     }
+}
+
+/// Runs a parsed command line as `main` does, less the parsing, the process-wide set-up and
+/// the printing of the error: the quiet flag, then the subcommand. The CLI soak
+/// (`host/cli/tests/soak/`) calls it in process.
+pub fn run(cli: &Cli) -> Result<(), HostError> {
+    QUIET.store(cli.quiet, Ordering::Relaxed);
+    execute(&cli.command)
 }
 
 /// Runs one subcommand.

@@ -11,7 +11,7 @@ use clap::{Arg, CommandFactory};
 /// timeout) or as a child process under a timeout (anything goes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
-    /// `deg_host::execute` in the soak's process.
+    /// `deg_host::run` in the soak's process.
     InProcess,
     /// The `deg` binary, killed after a timeout.
     Spawn,

@@ -1,4 +1,4 @@
-//! Cases run in the soak's own process: `Cli::try_parse_from` then `deg_host::execute` under
+//! Cases run in the soak's own process: the command line parsed, then `deg_host::run` under
 //! `catch_unwind`, the exit status mapped as `deg_host::main` maps it, standard output and
 //! error sent to files. Some hundred times cheaper than a process per case.
 
@@ -59,7 +59,7 @@ pub fn run(case: &Case, io: &Path) -> Run {
             let cli = parsed.and_then(|m| deg_host::Cli::from_arg_matches(&m));
             match cli {
                 Err(e) => e.exit_code(),
-                Ok(cli) => match deg_host::execute(&cli.command) {
+                Ok(cli) => match deg_host::run(&cli) {
                     Ok(()) => 0,
                     Err(e) => {
                         eprintln!("deg: {e}");

@@ -4,7 +4,7 @@
 //! a temporary or partial file left, without an existing target clobbered, and with every
 //! number it printed or wrote finite.
 //!
-//! Most cases run in this process (`deg_host::execute`, work bounded by cheap values of the
+//! Most cases run in this process (`deg_host::run`, work bounded by cheap values of the
 //! settings that cost work), a smaller number as child processes under a timeout (anything
 //! goes there: huge values, standard input, SIGINT and SIGTERM mid-write), on a second
 //! thread. Environment: `DEG_SOAK_CASES` (in-process cases, default 100 000),
