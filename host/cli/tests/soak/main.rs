@@ -39,34 +39,11 @@ const IN_PROCESS_LIMIT: Duration = Duration::from_secs(60);
 
 /// Rules whose breakage is reported but does not fail the soak yet, each with why: the
 /// classes of failure the soak found that are being fixed elsewhere. Remove a line once its
-/// fix is in.
-const PENDING: &[(&str, &str)] = &[
-    (
-        "a symlink replaced",
-        "outputs: symlinks are not yet written through",
-    ),
-    (
-        "permissions changed",
-        "outputs: a replaced file does not yet keep its mode",
-    ),
-    (
-        "a temporary file left",
-        "outputs: SIGINT/SIGTERM do not yet remove temporaries",
-    ),
-    (
-        "a failed run left a new file",
-        "outputs: a run's outputs are not yet committed together",
-    ),
-    ("non-finite", "numbers: outputs are not yet checked finite"),
-    (
-        "written twice",
-        "plots: a --plot name with an extension is not yet expanded",
-    ),
-    (
-        "no limit before work",
-        "limits: work is not yet estimated before it starts",
-    ),
-];
+/// fix is in. (The output rules pass once deg_host::run holds the outputs' transaction.)
+const PENDING: &[(&str, &str)] = &[(
+    "non-finite",
+    "numbers: not every number is checked finite before it leaves deg yet",
+)];
 
 struct Config {
     seed: u64,
