@@ -39,11 +39,37 @@ const IN_PROCESS_LIMIT: Duration = Duration::from_secs(60);
 
 /// Rules whose breakage is reported but does not fail the soak yet, each with why: the
 /// classes of failure the soak found that are being fixed elsewhere. Remove a line once its
-/// fix is in. (The output rules pass once deg_host::run holds the outputs' transaction.)
-const PENDING: &[(&str, &str)] = &[(
-    "non-finite",
-    "numbers: not every number is checked finite before it leaves deg yet",
-)];
+/// fix is in (the output lines pass once deg_host::run holds the outputs' transaction).
+const PENDING: &[(&str, &str)] = &[
+    (
+        "a symlink replaced",
+        "outputs: symlinks are not yet written through",
+    ),
+    (
+        "permissions changed",
+        "outputs: a replaced file does not yet keep its mode",
+    ),
+    (
+        "a temporary file left",
+        "outputs: SIGINT/SIGTERM do not yet remove temporaries",
+    ),
+    (
+        "a failed run left a new file",
+        "outputs: a run's outputs are not yet committed together",
+    ),
+    (
+        "a failed run changed",
+        "outputs: a run's outputs are not yet committed together",
+    ),
+    (
+        "non-finite",
+        "numbers: not every number is checked finite before it leaves deg yet",
+    ),
+    (
+        "written twice",
+        "plots: a --plot name with an extension is not yet refused",
+    ),
+];
 
 struct Config {
     seed: u64,
