@@ -141,14 +141,12 @@ pub enum Format {
 /// interrupted (SIGINT exits with 130, SIGTERM with 143).
 pub fn main() -> i32 {
     let cli = Cli::parse();
-    QUIET.store(cli.quiet, Ordering::Relaxed);
-    deg_scenario::preflight::set_force(cli.force);
     if let Err(e) = output::remove_temporaries_on_signal() {
         note(&format!(
             "warning: SIGINT/SIGTERM would leave temporary files: {e}"
         ));
     }
-    match output::transaction(|| execute(&cli.command)) {
+    match run(&cli) {
         Ok(()) => 0,
         Err(e) => {
             eprintln!("deg: {e}");
@@ -158,6 +156,15 @@ pub fn main() -> i32 {
             e.exit_code()
         }
     }
+}
+
+/// Runs a parsed command line as `main` does, less the parsing, the process-wide set-up and
+/// the printing of the error: the quiet and force flags, then the subcommand as one output
+/// transaction. The CLI soak (`host/cli/tests/soak/`) calls it in process.
+pub fn run(cli: &Cli) -> Result<(), HostError> {
+    QUIET.store(cli.quiet, Ordering::Relaxed);
+    deg_scenario::preflight::set_force(cli.force);
+    output::transaction(|| execute(&cli.command))
 }
 
 /// Runs one subcommand.
