@@ -124,7 +124,8 @@ impl Pchip {
 
     fn segment(&self, x: f64) -> Option<usize> {
         let n = self.t.len();
-        if n < 2 || x <= self.t[0] || x >= self.t[n - 1] {
+        // Written so that NaN is outside too: a NaN time would find no segment below it.
+        if n < 2 || !(x > self.t[0] && x < self.t[n - 1]) {
             return None;
         }
         Some(self.t.partition_point(|&ti| ti <= x) - 1)
@@ -134,7 +135,9 @@ impl Pchip {
     pub fn value(&self, x: f64) -> f64 {
         match self.segment(x) {
             None => {
-                if x <= self.t[0] {
+                if x.is_nan() {
+                    x
+                } else if x <= self.t[0] {
                     self.y[0]
                 } else {
                     self.y[self.y.len() - 1]
@@ -160,6 +163,7 @@ impl Pchip {
     /// The derivative at `x` (0 outside the samples).
     pub fn derivative(&self, x: f64) -> f64 {
         match self.segment(x) {
+            None if x.is_nan() => x,
             None => 0.0,
             Some(i) => {
                 let h = self.t[i + 1] - self.t[i];
@@ -242,6 +246,17 @@ impl Excitation for TraceExcitation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pchip_at_a_nan_time_is_nan_not_a_panic() {
+        // A failing solver can ask for the trace at t = NaN; that found no segment and indexed
+        // below the first sample.
+        let p = Pchip::new(vec![0.0, 1.0, 2.0], vec![3.0, 3.5, 3.0]);
+        assert!(p.value(f64::NAN).is_nan());
+        assert!(p.derivative(f64::NAN).is_nan());
+        assert_eq!(p.value(-1.0), 3.0);
+        assert_eq!(p.derivative(5.0), 0.0);
+    }
 
     #[test]
     fn pchip_reproduces_samples_and_stays_monotone() {
