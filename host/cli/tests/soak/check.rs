@@ -276,7 +276,9 @@ fn context(text: &str, word: &str) -> String {
 
 /// Keys whose value is text or absent (null) rather than a number: besides texts, a per-cycle
 /// η where it is not defined (docs/model.md §6.6) and a published value the paper does not give.
-const TEXT_KEYS: &[&str] = &["error", "note", "command", "source", "reading", "eta", "paper"];
+const TEXT_KEYS: &[&str] = &[
+    "error", "note", "command", "source", "reading", "eta", "paper",
+];
 
 fn json_null(v: &serde_json::Value, at: &str) -> Option<String> {
     match v {
