@@ -153,9 +153,17 @@ pub fn replay<'py>(
     let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
     let trace =
         trace::parse(Path::new("stretch"), text.as_bytes(), &limits, ramp).map_err(at_sample)?;
+    // The same floor as `deg replay`: a trace sampled far more coarsely than its cycles is
+    // refused; the warning above the floor is not raised in Python.
+    let (t, y) = trace.excitation.stretch.samples();
+    let notes = deg_scenario::preflight::trace_resolution(t, y, scenario.dt_s)
+        .map_err(host_error)?
+        .into_iter()
+        .collect();
     let case = Case {
         scenario,
         drive: deg_scenario::case::Drive::Trace(trace),
+        notes,
     };
     let steps = case.steps().map_err(host_error)?;
     let grid = Grid {

@@ -192,7 +192,7 @@ pub struct LambdaMax {
     pub tol: f64,
     /// Warm-up used, s.
     pub warmup_s: f64,
-    /// Relaxation time τ = 2/(βμΓ̇) of the slowest branch, s (0 without branches).
+    /// Relaxation time τ = 2/(βμΓ̇) of the slowest branch with a finite one, s (0 without).
     pub tau_s: f64,
     /// The stress measure.
     pub measure: StressMeasure,
@@ -217,6 +217,9 @@ pub fn relaxation_time_s(scenario: &Scenario) -> f64 {
         .branches
         .iter()
         .map(|b| 2.0 / (b.beta * mu * b.gamma_dot_per_pa_s))
+        // A branch with β = 0 carries no stress and one with Γ̇ = 0 never relaxes: neither
+        // sets a warm-up, and τ = ∞ would reach the report.
+        .filter(|tau| tau.is_finite())
         .fold(0.0, f64::max)
 }
 

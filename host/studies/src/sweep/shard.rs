@@ -124,7 +124,32 @@ fn read_part<'a>(path: &'a PathBuf, text: &'a str) -> Result<Part<'a>, HostError
             ),
         ));
     }
+    check_finite_cells(path, &rows)?;
     Ok((label, path, rows))
+}
+
+/// Every cell of a part that reads as a number is finite (docs/errors.md, "Numbers that leave
+/// deg"): an edited or foreign part must not carry a NaN or ∞ into the merged sweep. Line
+/// numbers count the part's first line as 1, so its header is line 2.
+fn check_finite_cells(path: &Path, rows: &[&str]) -> Result<(), HostError> {
+    for (k, row) in rows.iter().enumerate().skip(1) {
+        for (column, cell) in row.split(',').enumerate() {
+            let cell = cell.trim();
+            if cell.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
+                return Err(bad(
+                    path,
+                    k + 2,
+                    format!(
+                        "column {} reads `{cell}`: a sweep's numbers are finite (a failed point \
+                         carries its error instead), so this part was not written by deg sweep \
+                         or was edited",
+                        column + 1
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Every part is of the first one's sweep: the same N, number of rows, fingerprint and header.
@@ -237,5 +262,22 @@ mod tests {
         let l = parse_label(&s.label(10, 0xabc)).unwrap();
         assert_eq!((l.shard, l.rows, l.points), (s, 3..6, 10));
         assert_eq!(l.fingerprint, "0000000000000abc");
+    }
+
+    #[test]
+    fn a_part_carrying_a_non_finite_number_is_refused_at_its_line() {
+        let s = Shard { index: 1, count: 1 };
+        let good = format!("{}\nx,eta\n1,0.25\n2,0.5\n", s.label(2, 7));
+        assert!(merge(&[(PathBuf::from("p.csv"), good.clone())]).is_ok());
+        for bad_cell in ["nan", "NaN", "inf", "-inf", "infinity"] {
+            let text = good.replace("0.5", bad_cell);
+            let e = merge(&[(PathBuf::from("p.csv"), text)])
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("p.csv:4") && e.contains(&format!("column 2 reads `{bad_cell}`")),
+                "{e}"
+            );
+        }
     }
 }
