@@ -3,7 +3,7 @@
 
 use super::args::ScenarioArgs;
 use super::failure_report::{warn_crossed, window_envelope};
-use super::{emit, json_text, note, print_warnings, Format};
+use super::{emit, json_text, note, print_warnings, ReportFormat};
 use clap::Args;
 use deg_plot::figure;
 use deg_scenario::case::Case;
@@ -51,9 +51,9 @@ pub struct EnvelopeArgs {
         help_heading = "Output"
     )]
     pub intervals: u32,
-    /// Report format (table or json).
+    /// Report format.
     #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
-    pub format: Format,
+    pub format: ReportFormat,
     /// Write the report to this file (atomically) instead of stdout.
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub out: Option<PathBuf>,
@@ -101,11 +101,6 @@ struct Report {
 
 /// Runs `deg envelope`.
 pub fn execute(a: &EnvelopeArgs) -> Result<(), HostError> {
-    if a.format == Format::Csv {
-        return Err(HostError::Usage(
-            "--format csv: deg envelope prints a table or json".into(),
-        ));
-    }
     let case = Case::cosine(&a.scenario.settings()?)?;
     let window = case.window()?;
     super::run::check_outputs(a.out.as_deref(), None)?;
@@ -132,7 +127,7 @@ pub fn execute(a: &EnvelopeArgs) -> Result<(), HostError> {
     let report = report(&region, &path, &metrics, margins, (t0, t1));
     deg_sim::finite::check_report(&report, "deg envelope's report", Some(&sc.spec))?;
     let text = match a.format {
-        Format::Json => json_text(&report)?,
+        ReportFormat::Json => json_text(&report)?,
         _ => table(&report, &sc.model_summary()),
     };
     emit(a.out.as_deref(), &text)?;

@@ -2,7 +2,7 @@
 //! (Table 4, docs/model.md §7).
 
 use super::args::{number_pair, si_number, ScenarioArgs};
-use super::{emit, json_text, Format};
+use super::{emit, json_text, ReportFormat};
 use crate::choice::choice;
 use clap::Args;
 use deg_scenario::preflight::{check_work, Work};
@@ -64,9 +64,9 @@ pub struct LambdaMaxArgs {
     /// Initial bracket on Λ, `LO,HI` or `[LO,HI]` (default min(0.05, (λo − 1)/10), λo − 1.001).
     #[arg(long, value_name = "LO,HI", value_parser = number_pair, allow_hyphen_values = true, help_heading = "Search")]
     pub bracket: Option<(f64, f64)>,
-    /// Report format (csv is not offered: json or table).
+    /// Report format.
     #[arg(long, value_enum, default_value = "table", help_heading = "Output")]
-    pub format: Format,
+    pub format: ReportFormat,
     /// Write the report to this file (atomically) instead of stdout.
     #[arg(long, value_name = "PATH", help_heading = "Output")]
     pub out: Option<PathBuf>,
@@ -102,11 +102,6 @@ struct Report<'a> {
 
 /// Runs `deg lambda-max`.
 pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
-    if matches!(a.format, Format::Csv) {
-        return Err(HostError::Usage(
-            "--format csv: deg lambda-max prints a table or JSON".into(),
-        ));
-    }
     super::run::check_outputs(a.out.as_deref(), None)?;
     let sc = scenario(&a.scenario)?;
     let cfg = Config {
@@ -139,7 +134,7 @@ pub fn execute(a: &LambdaMaxArgs) -> Result<(), HostError> {
         deg_core::DiodeLaw::NoReverse => "no-reverse",
     };
     let text = match a.format {
-        Format::Json => json_text(&Report {
+        ReportFormat::Json => json_text(&Report {
             lambda_o: sc.drive.mean,
             frequency_hz: sc.drive.frequency_hz,
             rext_ohm: sc.spec.circuit.rext_ohm,

@@ -25,7 +25,7 @@ pub mod run;
 pub mod sweep;
 pub mod trace;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 use deg_scenario::case::Case;
 use deg_sim::error::{HostError, OutputError};
 use deg_sim::output;
@@ -135,12 +135,35 @@ pub enum Format {
     Json,
 }
 
+/// How a report without rows is printed (`deg lambda-max`, `deg envelope`): no CSV, so that
+/// --help lists only the formats the command writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    /// Aligned text with units.
+    Table,
+    /// JSON.
+    Json,
+}
+
+/// `deg`'s command-line grammar: [`Cli`]'s, with negative numbers accepted as values on every
+/// subcommand (a flag's range, not the parser, refuses `--margin -0.5`), the same tree for
+/// the binary and for in-process callers.
+pub fn command() -> clap::Command {
+    negative_numbers(Cli::command())
+}
+
+fn negative_numbers(cmd: clap::Command) -> clap::Command {
+    // Subcommands nest two deep (trace waves, calibrate mechanical, sweep merge).
+    cmd.allow_negative_numbers(true)
+        .mut_subcommands(negative_numbers)
+}
+
 /// Parses the command line, runs it and returns the exit status (clap exits by itself,
 /// with status 2, on a usage error it detects, and 0 for --help and --version). The command's
 /// outputs are one transaction: they all appear when it succeeds, none when it fails or is
 /// interrupted (SIGINT exits with 130, SIGTERM with 143).
 pub fn main() -> i32 {
-    let cli = Cli::parse();
+    let cli = Cli::from_arg_matches(&command().get_matches()).unwrap_or_else(|e| e.exit());
     if let Err(e) = output::remove_temporaries_on_signal() {
         note(&format!(
             "warning: SIGINT/SIGTERM would leave temporary files: {e}"
@@ -223,10 +246,9 @@ pub fn json_text<T: serde::Serialize>(value: &T) -> Result<String, HostError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::CommandFactory;
 
     #[test]
     fn the_command_line_is_consistent() {
-        Cli::command().debug_assert();
+        command().debug_assert();
     }
 }

@@ -5,7 +5,7 @@
 use super::inputs::{self, Inputs};
 use super::rng::Rng;
 use super::values;
-use clap::{Arg, CommandFactory};
+use clap::Arg;
 
 /// How a case is run: in this process (the work bounded, the inputs safe to open without a
 /// timeout) or as a child process under a timeout (anything goes).
@@ -85,7 +85,7 @@ fn pick_command(rng: &mut Rng) -> &'static [&'static str] {
 
 thread_local! {
     static BUILT: clap::Command = {
-        let mut cmd = deg_host::Cli::command();
+        let mut cmd = deg_host::command();
         cmd.build();
         cmd
     };
