@@ -57,6 +57,9 @@ fn cycle_fails_naming_the_quantity_and_the_parameter() {
                 "f32",
                 "--steps-per-cycle",
                 "10",
+                // 10 steps per cycle is below the resolution floor; the case is about the
+                // finite gate, so the floor is lifted.
+                "--force",
             ],
             vec!["is NaN", "--diode-n 1e-9"],
         ),
