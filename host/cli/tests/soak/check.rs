@@ -275,9 +275,10 @@ fn context(text: &str, word: &str) -> String {
 }
 
 /// Keys whose value is text or absent (null) rather than a number: besides texts, a per-cycle
-/// η where it is not defined (docs/model.md §6.6) and a published value the paper does not give.
+/// η where it is not defined (docs/model.md §6.6), a published value the paper does not give and
+/// the relative difference to it.
 const TEXT_KEYS: &[&str] = &[
-    "error", "note", "command", "source", "reading", "eta", "paper",
+    "error", "note", "command", "source", "reading", "eta", "paper", "rel_diff",
 ];
 
 fn json_null(v: &serde_json::Value, at: &str) -> Option<String> {
