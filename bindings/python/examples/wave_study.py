@@ -58,7 +58,9 @@ def plot_replay(core, reference, out):
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for label, result, marker in (("core", core, "o"), ("reference", reference, "x")):
-        cycles = result["cycles"]
+        # η is None where it is not defined (a partial cycle, stored energy not returned):
+        # those cycles are left out of the plot.
+        cycles = [c for c in result["cycles"] if c["eta"] is not None]
         ax.plot([c["start_s"] for c in cycles], [100 * c["eta"] for c in cycles], marker,
                 label=label)
     ax.set_xlabel("cycle start [s]")
@@ -107,9 +109,12 @@ def main():
     plot_replay(core, reference, out)
     print(f"{len(t)} samples over {t[-1] - t[0]:.1f} s; cycles (core, reference): "
           f"{len(core['cycles'])}, {len(reference['cycles'])}")
+    def percent(eta):
+        return "—" if eta is None else f"{100 * eta:.3f} %"
+
     for c, r in list(zip(core["cycles"], reference["cycles"]))[:5]:
         print(f"  cycle {c['cycle']:2d} at {c['start_s']:6.2f} s: ΔE = {c['delta_e']:8.4f} "
-              f"kJ/m³, η = {100 * c['eta']:6.3f} % (reference {100 * r['eta']:6.3f} %)")
+              f"kJ/m³, η = {percent(c['eta'])} (reference {percent(r['eta'])})")
 
     axes, eta = sweep_on_dask(args.workers)
     eta = np.asarray(eta)  # an xarray.DataArray when xarray is installed
