@@ -48,7 +48,10 @@ use crate::model::ModelSpec;
 use crate::record::Sample;
 use crate::signal::Excitation;
 use deg_core::Energies;
-use diffsol::{NalgebraLU, NalgebraMat, OdeBuilder};
+use diffsol::{
+    NalgebraContext, NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquationsImplicit,
+    OdeSolverProblem,
+};
 
 use constants::Constants;
 use rhs::Equations;
@@ -195,10 +198,8 @@ pub fn simulate_with(
     }
 
     let (charge_scale, energy_scale) = scales(&eq, config.t_end, &kinks);
-    let atol_factor = options.atol.unwrap_or(config.rtol);
-    let mut atol = vec![atol_factor; eq.c.nstates()];
-    atol[constants::CHARGE] = atol_factor * charge_scale;
     let n = eq.c.nstates();
+    let atol = state_atol(n, config, options, charge_scale);
     let builder = OdeBuilder::<NalgebraMat<f64>>::new()
         .t0(0.0)
         .h0(1e-6 * config.t_end.min(1.0))
@@ -227,22 +228,7 @@ pub fn simulate_with(
     };
     let mut problem = builder.build().map_err(solver_error)?;
     problem.ode_options.max_number_timesteps = options.max_steps;
-
-    type Ls = NalgebraLU<f64>;
-    let run = match options.method {
-        Method::Bdf => {
-            let solver = problem.bdf::<Ls>().map_err(solver_error)?;
-            driver::integrate(solver, &eq, &stops, &config.windows, &config.sample_times)
-        }
-        Method::Esdirk34 => {
-            let solver = problem.esdirk34::<Ls>().map_err(solver_error)?;
-            driver::integrate(solver, &eq, &stops, &config.windows, &config.sample_times)
-        }
-        Method::TrBdf2 => {
-            let solver = problem.tr_bdf2::<Ls>().map_err(solver_error)?;
-            driver::integrate(solver, &eq, &stops, &config.windows, &config.sample_times)
-        }
-    }?;
+    let run = integrate_by(&problem, options.method, &eq, &stops, config)?;
     Ok(ReferenceResult {
         windows: run.windows,
         samples: run.samples,
@@ -250,6 +236,40 @@ pub fn simulate_with(
         statistics: run.statistics,
         details: run.details,
     })
+}
+
+/// Integrates `problem` with `method` through `stops`, collecting the energies of the
+/// config's windows and its samples.
+fn integrate_by<Eqn>(
+    problem: &OdeSolverProblem<Eqn>,
+    method: Method,
+    eq: &Equations<'_>,
+    stops: &[driver::Stop],
+    config: &ReferenceConfig,
+) -> Result<driver::Run, HostError>
+where
+    Eqn: OdeEquationsImplicit<
+        T = f64,
+        V = NalgebraVec<f64>,
+        M = NalgebraMat<f64>,
+        C = NalgebraContext,
+    >,
+{
+    type Ls = NalgebraLU<f64>;
+    match method {
+        Method::Bdf => {
+            let solver = problem.bdf::<Ls>().map_err(solver_error)?;
+            driver::integrate(solver, eq, stops, &config.windows, &config.sample_times)
+        }
+        Method::Esdirk34 => {
+            let solver = problem.esdirk34::<Ls>().map_err(solver_error)?;
+            driver::integrate(solver, eq, stops, &config.windows, &config.sample_times)
+        }
+        Method::TrBdf2 => {
+            let solver = problem.tr_bdf2::<Ls>().map_err(solver_error)?;
+            driver::integrate(solver, eq, stops, &config.windows, &config.sample_times)
+        }
+    }
 }
 
 /// The result of a run of length 0: the initial state at every sample time, no energies.
@@ -267,6 +287,20 @@ fn at_rest(eq: &Equations<'_>, config: &ReferenceConfig) -> ReferenceResult {
         statistics: SolverStatistics::default(),
         details: vec![WindowDetail::default(); config.windows.len()],
     }
+}
+
+/// The states' absolute tolerances: `options.atol` (by default the rtol) for each λv, and for
+/// Q that times the run's charge scale (C).
+fn state_atol(
+    n: usize,
+    config: &ReferenceConfig,
+    options: &SolverOptions,
+    charge_scale: f64,
+) -> Vec<f64> {
+    let atol_factor = options.atol.unwrap_or(config.rtol);
+    let mut atol = vec![atol_factor; n];
+    atol[constants::CHARGE] = atol_factor * charge_scale;
+    atol
 }
 
 /// The quadrature states' absolute tolerances, J: a purely absolute test, since the states
