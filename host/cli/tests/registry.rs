@@ -122,25 +122,7 @@ fn every_model_value_reaches_its_field_by_flag_and_by_key() {
                         assert_eq!(got.real(p.field, i), Some(*v), "{}[{i}]", p.key);
                     }
                 }
-                let Some(bad) = outside(&range) else { continue };
-                let e = from_flags(&[format!("--model={model}"), format!("--{}={bad:e}", p.flag)])
-                    .unwrap_err()
-                    .to_string();
-                assert!(e.contains(&format!("--{}", p.flag)), "{e}");
-                assert!(e.contains(range.expected), "{e}");
-                let bad_file = format!(
-                    "[{}]\n{} = {}\n",
-                    p.table(),
-                    p.leaf_key(),
-                    if list {
-                        format!("[{bad:e}]")
-                    } else {
-                        format!("{bad:e}")
-                    }
-                );
-                let e = from_file(&bad_file).unwrap_err().to_string();
-                assert!(e.starts_with("s.toml:2:"), "{e}");
-                assert!(e.contains(range.expected), "{e}");
+                out_of_range_is_refused(p, model, &range, list);
             }
             Kind::Choice { names, .. } => {
                 for name in names {
@@ -163,6 +145,35 @@ fn every_model_value_reaches_its_field_by_flag_and_by_key() {
             Kind::Count { .. } => panic!("{}: the model has no count", p.key),
         }
     }
+}
+
+/// A value of the real row `p` outside its `range` is refused: by flag naming the flag and the
+/// range, in a file at its line with the range.
+fn out_of_range_is_refused(
+    p: &deg_core::Param<ParamField>,
+    model: &str,
+    range: &Range,
+    list: bool,
+) {
+    let Some(bad) = outside(range) else { return };
+    let e = from_flags(&[format!("--model={model}"), format!("--{}={bad:e}", p.flag)])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains(&format!("--{}", p.flag)), "{e}");
+    assert!(e.contains(range.expected), "{e}");
+    let bad_file = format!(
+        "[{}]\n{} = {}\n",
+        p.table(),
+        p.leaf_key(),
+        if list {
+            format!("[{bad:e}]")
+        } else {
+            format!("{bad:e}")
+        }
+    );
+    let e = from_file(&bad_file).unwrap_err().to_string();
+    assert!(e.starts_with("s.toml:2:"), "{e}");
+    assert!(e.contains(range.expected), "{e}");
 }
 
 /// The parameters whatever the branch count (the base model HYP has none).
