@@ -50,23 +50,7 @@ pub(crate) fn branches(s: &Settings, base: &[Branch<f64>]) -> Result<Vec<Branch<
             )));
         }
     }
-    let n = match (beta.len(), gamma.len()) {
-        (a, b) if a == b => a,
-        (a, 1) => a,
-        (1, b) => b,
-        (a, b) => {
-            let origin = [&s_beta, &s_gamma]
-                .into_iter()
-                .flatten()
-                .map(|v| &v.origin)
-                .max_by_key(|o| o.rank())
-                .cloned()
-                .unwrap_or(Origin::Default);
-            return Err(origin.error(format!(
-                "{a} values of β but {b} of Γ̇: give one Γ̇ per branch (or one for all)"
-            )));
-        }
-    };
+    let n = branch_count(beta.len(), gamma.len(), &s_beta, &s_gamma)?;
     let at = |v: &[f64], i: usize| if v.len() == 1 { v[0] } else { v[i] };
     Ok((0..n)
         .map(|i| Branch {
@@ -74,6 +58,33 @@ pub(crate) fn branches(s: &Settings, base: &[Branch<f64>]) -> Result<Vec<Branch<
             gamma_dot_per_pa_s: at(gamma, i),
         })
         .collect())
+}
+
+/// The number of branches from the lengths of the β and Γ̇ lists: equal lengths, or a list of
+/// one value repeated for every branch of the other.
+fn branch_count(
+    beta: usize,
+    gamma: usize,
+    s_beta: &Option<Sourced<Vec<f64>>>,
+    s_gamma: &Option<Sourced<Vec<f64>>>,
+) -> Result<usize, HostError> {
+    match (beta, gamma) {
+        (a, b) if a == b => Ok(a),
+        (a, 1) => Ok(a),
+        (1, b) => Ok(b),
+        (a, b) => {
+            let origin = [s_beta, s_gamma]
+                .into_iter()
+                .flatten()
+                .map(|v| &v.origin)
+                .max_by_key(|o| o.rank())
+                .cloned()
+                .unwrap_or(Origin::Default);
+            Err(origin.error(format!(
+                "{a} values of β but {b} of Γ̇: give one Γ̇ per branch (or one for all)"
+            )))
+        }
+    }
 }
 
 /// The permittivity: the model's, a named law, a constant ε_r, or electrostrictive
@@ -107,40 +118,50 @@ pub(crate) fn permittivity(
             }
             p = Permittivity::Constant { relative: r.value };
         }
-        (None, true) => {
-            let (mut a, mut alpha) = match p {
-                Permittivity::Electrostrictive { a, alpha } => (a, alpha),
-                Permittivity::Constant { .. } => {
-                    if law.is_some() {
-                        let o = match (&eps_a, &eps_alpha) {
-                            (Some(v), _) => v.origin.clone(),
-                            (None, Some(v)) => v.origin.clone(),
-                            (None, None) => Origin::Default,
-                        };
-                        return Err(o.error(
-                            "electrostrictive coefficients given, but the permittivity law chosen is constant",
-                        ));
-                    }
-                    match Permittivity::paper_quasi_static() {
-                        Permittivity::Electrostrictive { a, alpha } => (a, alpha),
-                        Permittivity::Constant { .. } => unreachable!("the fit is electrostrictive"),
-                    }
-                }
-            };
-            if let Some(v) = &eps_a {
-                a = v.value;
-            }
-            if let Some(v) = &eps_alpha {
-                alpha = v.value.as_slice().try_into().map_err(|_| {
-                    v.origin.error(format!(
-                        "{} values given: expected the 4 coefficients α0, α1, α2, α3",
-                        v.value.len()
-                    ))
-                })?;
-            }
-            p = Permittivity::Electrostrictive { a, alpha };
-        }
+        (None, true) => p = electrostrictive(p, law.is_some(), &eps_a, &eps_alpha)?,
         (None, false) => {}
     }
     Ok(p)
+}
+
+/// Electrostrictive coefficients given over the permittivity `p`: they replace the a and α of
+/// `p`, or of the quasi-static fit when `p` is constant and no law was chosen (a chosen
+/// constant law refuses them).
+fn electrostrictive(
+    p: Permittivity<f64>,
+    law_chosen: bool,
+    eps_a: &Option<Sourced<f64>>,
+    eps_alpha: &Option<Sourced<Vec<f64>>>,
+) -> Result<Permittivity<f64>, HostError> {
+    let (mut a, mut alpha) = match p {
+        Permittivity::Electrostrictive { a, alpha } => (a, alpha),
+        Permittivity::Constant { .. } => {
+            if law_chosen {
+                let o = match (eps_a, eps_alpha) {
+                    (Some(v), _) => v.origin.clone(),
+                    (None, Some(v)) => v.origin.clone(),
+                    (None, None) => Origin::Default,
+                };
+                return Err(o.error(
+                    "electrostrictive coefficients given, but the permittivity law chosen is constant",
+                ));
+            }
+            match Permittivity::paper_quasi_static() {
+                Permittivity::Electrostrictive { a, alpha } => (a, alpha),
+                Permittivity::Constant { .. } => unreachable!("the fit is electrostrictive"),
+            }
+        }
+    };
+    if let Some(v) = eps_a {
+        a = v.value;
+    }
+    if let Some(v) = eps_alpha {
+        alpha = v.value.as_slice().try_into().map_err(|_| {
+            v.origin.error(format!(
+                "{} values given: expected the 4 coefficients α0, α1, α2, α3",
+                v.value.len()
+            ))
+        })?;
+    }
+    Ok(Permittivity::Electrostrictive { a, alpha })
 }
