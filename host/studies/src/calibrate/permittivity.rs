@@ -141,26 +141,8 @@ fn starting_point(
 
 /// Fits α0..α3 with A held at `a` (> 0).
 pub fn fit(data: &PermittivityData, a: f64) -> Result<PermittivityFit, HostError> {
-    if !(a.is_finite() && a > 0.0) {
-        return Err(HostError::Usage(format!(
-            "--a {a}: must be a finite number > 0"
-        )));
-    }
     let n = data.stretch.len();
-    let mut distinct: Vec<f64> = data.stretch.iter().map(|&l| equibiaxial_i1(l)).collect();
-    distinct.sort_by(f64::total_cmp);
-    distinct.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * y.abs());
-    if n <= 4 || distinct.len() < 4 {
-        return Err(HostError::input(
-            &data.path,
-            Some(data.last_line),
-            format!(
-                "too few data points: {n} samples at {} distinct stretches for 4 parameters \
-                 (α0..α3, A fixed); need at least 5 samples at 4 distinct stretches",
-                distinct.len()
-            ),
-        ));
-    }
+    let distinct = distinct_invariants(data, a)?;
     let x_max = distinct.last().copied().unwrap_or(3.0) - 3.0;
     let x_max = if x_max > 0.0 { x_max } else { 1.0 };
     let x: Vec<f64> = data
@@ -204,6 +186,33 @@ pub fn fit(data: &PermittivityData, a: f64) -> Result<PermittivityFit, HostError
         std_err,
         evaluations: m.evaluations,
     })
+}
+
+/// The distinct values of I1 = 2λ² + λ⁻⁴ over the samples, ascending, after checking that A
+/// (`a`) is finite and positive and that there are at least 5 samples at 4 distinct stretches
+/// for the 4 coefficients.
+fn distinct_invariants(data: &PermittivityData, a: f64) -> Result<Vec<f64>, HostError> {
+    if !(a.is_finite() && a > 0.0) {
+        return Err(HostError::Usage(format!(
+            "--a {a}: must be a finite number > 0"
+        )));
+    }
+    let mut distinct: Vec<f64> = data.stretch.iter().map(|&l| equibiaxial_i1(l)).collect();
+    distinct.sort_by(f64::total_cmp);
+    distinct.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * y.abs());
+    let n = data.stretch.len();
+    if n <= 4 || distinct.len() < 4 {
+        return Err(HostError::input(
+            &data.path,
+            Some(data.last_line),
+            format!(
+                "too few data points: {n} samples at {} distinct stretches for 4 parameters \
+                 (α0..α3, A fixed); need at least 5 samples at 4 distinct stretches",
+                distinct.len()
+            ),
+        ));
+    }
+    Ok(distinct)
 }
 
 /// Linearised covariance of α0..α3 (A fixed) at `alpha` for independent noise of variance
