@@ -224,22 +224,13 @@ pub fn viscous_stretches(
                 h *= 0.1;
                 continue;
             }
-            let factor = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-            };
+            let factor = step_factor(err);
             if err <= 1.0 {
                 t = if last { t_out } else { t + h_step };
                 y.copy_from_slice(&work.y_new);
                 let (first, rest) = work.k.split_at_mut(1);
                 first[0].copy_from_slice(&rest[5]);
-                // A clipped final step does not shrink the step that the controller proposes.
-                if !last || h_step >= h {
-                    h = h_step * factor;
-                } else {
-                    h = h.max(h_step * factor);
-                }
+                h = accepted_step(h, h_step, factor, last);
             } else {
                 h = h_step * factor.min(1.0);
             }
@@ -247,6 +238,27 @@ pub fn viscous_stretches(
         out.push(y.clone());
     }
     Ok(out)
+}
+
+/// The step-size factor after a trial step with error `err` (scaled so that ≤ 1 is
+/// accepted): 0.9 err^(−1/5) within [0.2, 5], and 5 for an exact step.
+fn step_factor(err: f64) -> f64 {
+    if err == 0.0 {
+        5.0
+    } else {
+        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+    }
+}
+
+/// The step proposed after an accepted step of `h_step` grown by `factor`, `h` the step that
+/// was proposed: a final step clipped (`last`) to land on the output time does not shrink the
+/// step that the controller proposes.
+fn accepted_step(h: f64, h_step: f64, factor: f64, last: bool) -> f64 {
+    if !last || h_step >= h {
+        h_step * factor
+    } else {
+        h.max(h_step * factor)
+    }
 }
 
 /// Nominal stress S1 in Pa (eq. (48)) at the sample times `times_s` of a test at strain
