@@ -102,6 +102,23 @@ pub fn mechanical_table(fit: &MechanicalFit, data: &TensileData) -> String {
         fit.shear_modulus_pa,
         pct(se.map(|e| e.ln_mu))
     );
+    branch_rows(&mut s, fit);
+    let _ = writeln!(
+        s,
+        "  residual    = {:.6e} Pa (L2 error, paper sec. 4); RMS {:.6e} Pa",
+        fit.residual_pa, fit.rms_pa
+    );
+    let _ = writeln!(
+        s,
+        "  (± : linearised standard errors, uniform noise assumed; Nelder–Mead, {} evaluations)",
+        fit.evaluations
+    );
+    s
+}
+
+/// The mechanical fit's rows for each branch: β, Γ̇ and τ with their standard errors.
+fn branch_rows(s: &mut String, fit: &MechanicalFit) {
+    let se = fit.std_err_ln.as_ref();
     for (i, (b, tau)) in fit
         .branches
         .iter()
@@ -129,17 +146,6 @@ pub fn mechanical_table(fit: &MechanicalFit, data: &TensileData) -> String {
             pct(e.map(|e| e[2]))
         );
     }
-    let _ = writeln!(
-        s,
-        "  residual    = {:.6e} Pa (L2 error, paper sec. 4); RMS {:.6e} Pa",
-        fit.residual_pa, fit.rms_pa
-    );
-    let _ = writeln!(
-        s,
-        "  (± : linearised standard errors, uniform noise assumed; Nelder–Mead, {} evaluations)",
-        fit.evaluations
-    );
-    s
 }
 
 /// The permittivity fit as a text table.
