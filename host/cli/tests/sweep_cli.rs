@@ -149,29 +149,11 @@ fn lambda_max_reports_json_and_rejects_amplitude() {
 fn shards_merge_into_the_unsharded_file() {
     let dir = tempfile::tempdir().unwrap();
     let path = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
-    let sweep = |extra: &[&str], out: &str| {
-        let mut args = vec![
-            "sweep",
-            "--x",
-            "frequency=0.5:2:3:log",
-            "--y",
-            "rext=0.1G,1G,10G",
-            "--model",
-            "ve",
-            "-q",
-            "--out",
-            out,
-        ];
-        args.extend(QUICK);
-        args.extend(extra);
-        let o = deg(&args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    };
     let whole = path("whole.csv");
-    sweep(&[], &whole);
+    sweep_3x3(&[], &whole);
     let parts: Vec<String> = (1..=4).map(|k| path(&format!("part-{k}.csv"))).collect();
     for (k, p) in parts.iter().enumerate() {
-        sweep(&["--shard", &format!("{}/4", k + 1)], p);
+        sweep_3x3(&["--shard", &format!("{}/4", k + 1)], p);
     }
     // 9 points in 4 parts: 2, 2, 2, 3 rows.
     let first = std::fs::read_to_string(&parts[0]).unwrap();
@@ -200,11 +182,31 @@ fn shards_merge_into_the_unsharded_file() {
     ]);
     assert!(String::from_utf8_lossy(&twice.stderr).contains("part 1/4 is given twice"));
     let other = path("other.csv");
-    sweep(&["--shard", "3/4", "--lambda-o", "3.1"], &other);
+    sweep_3x3(&["--shard", "3/4", "--lambda-o", "3.1"], &other);
     let foreign = deg(&["sweep", "merge", &parts[0], &parts[1], &other, &parts[3]]);
     assert_eq!(foreign.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&foreign.stderr).contains("another sweep"));
     let bad = deg(&["sweep", "--x", "rext=1G,2G", "--shard", "5/4"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(!std::path::Path::new(&refused).exists());
+}
+
+/// Runs the 3 × 3 VE sweep of the shard test with the `extra` flags, writing `out`.
+fn sweep_3x3(extra: &[&str], out: &str) {
+    let mut args = vec![
+        "sweep",
+        "--x",
+        "frequency=0.5:2:3:log",
+        "--y",
+        "rext=0.1G,1G,10G",
+        "--model",
+        "ve",
+        "-q",
+        "--out",
+        out,
+    ];
+    args.extend(QUICK);
+    args.extend(extra);
+    let o = deg(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
