@@ -274,6 +274,28 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
     );
     let (t0, t1) = (derived(t0), derived(t1));
     let _ = writeln!(s, "compared   {n} cycle(s) in [{t0}, {t1}] s\n");
+    quantity_rows(&mut s, cmp);
+    let w = &cmp.waveform;
+    let _ = writeln!(
+        s,
+        "\nwaveforms: max|core − ref| / max|ref| over [{t0}, {t1}] s"
+    );
+    for (name, v) in [("φC", w.phi_c), ("Q", w.charge), ("S1", w.stress_1)] {
+        let _ = writeln!(s, "{name:<8} {v:>10.2e}");
+    }
+    if n > 1 {
+        let _ = writeln!(
+            s,
+            "\n(each row: the cycle, numbered from the first compared, where that quantity's error is largest)"
+        );
+    }
+    let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
+    s
+}
+
+/// The table's row of each quantity, under its column header: core, reference and relative
+/// error from the cycle where that error is largest, and that cycle's number.
+fn quantity_rows(s: &mut String, cmp: &Comparison) {
     let _ = writeln!(
         s,
         "{:<8} {:<6} {:>12} {:>12} {:>10} {:>6}",
@@ -281,7 +303,6 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
     );
     let values = |c: &deg_sim::report::CycleMetrics| c.values();
     for (i, ((symbol, _, unit), err)) in LABELS.iter().zip(cmp.cycle.values()).enumerate() {
-        // The cycle where this quantity's error is largest.
         // The cycle where this quantity's error is largest: core, reference and error of a
         // row all come from it, and the row names it.
         let worst = cmp
@@ -299,20 +320,4 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
             k + 1
         );
     }
-    let w = &cmp.waveform;
-    let _ = writeln!(
-        s,
-        "\nwaveforms: max|core − ref| / max|ref| over [{t0}, {t1}] s"
-    );
-    for (name, v) in [("φC", w.phi_c), ("Q", w.charge), ("S1", w.stress_1)] {
-        let _ = writeln!(s, "{name:<8} {v:>10.2e}");
-    }
-    if n > 1 {
-        let _ = writeln!(
-            s,
-            "\n(each row: the cycle, numbered from the first compared, where that quantity's error is largest)"
-        );
-    }
-    let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
-    s
 }
