@@ -74,11 +74,24 @@ pub fn judge(
         }
         _ => {}
     }
+    messages(&stderr, run, &mut out);
+    files(root, case, before, after, run, &mut out);
+    if run.code == Some(0) {
+        if let Some(bad) = non_finite(&String::from_utf8_lossy(&run.stdout)) {
+            out.push(problem("numbers", "a non-finite number on stdout", bad));
+        }
+    }
+    out
+}
+
+/// The rules on what a run prints to stderr: no panic, no debug dump of an error, no file
+/// reported written twice.
+fn messages(stderr: &str, run: &Run, out: &mut Vec<Problem>) {
     if stderr.contains("panicked at") && run.panic.is_none() {
         out.push(problem(
             "other",
             "panic",
-            first_line_with(&stderr, "panicked"),
+            first_line_with(stderr, "panicked"),
         ));
     }
     for pat in ["Os { code", "Custom {", "kind: ", "Error {", "DrawingError"] {
@@ -86,7 +99,7 @@ pub fn judge(
             out.push(problem(
                 "outputs",
                 "a debug dump in a message",
-                first_line_with(&stderr, pat),
+                first_line_with(stderr, pat),
             ));
         }
     }
@@ -102,13 +115,6 @@ pub fn judge(
             twice[0],
         ));
     }
-    files(root, case, before, after, run, &mut out);
-    if run.code == Some(0) {
-        if let Some(bad) = non_finite(&String::from_utf8_lossy(&run.stdout)) {
-            out.push(problem("numbers", "a non-finite number on stdout", bad));
-        }
-    }
-    out
 }
 
 fn first_line_with(text: &str, pat: &str) -> String {
