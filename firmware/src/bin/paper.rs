@@ -2,7 +2,7 @@
 //! Rext = 0.1 GΩ, 1 kV battery ramped over T/2, dt = 1 ms, 201 s = 201 000 steps.
 //!
 //! Every step's output is folded into an FNV-1a hash (`StepOutput::hash_into`), which
-//! tests/mcu.rs compares with the same loop run on the host. The energy window is restarted at
+//! tests/mcu/ compares with the same loop run on the host. The energy window is restarted at
 //! t = 200 s, so the window at the end is the paper's cycle [200, 201] s.
 //!
 //! Prints `key=value` lines, floats as their IEEE bit patterns (`{}` of an f32 would cost
@@ -50,7 +50,7 @@ fn main() -> ! {
         }
     };
 
-    // The loop that tests/mcu.rs repeats on the host, statement for statement.
+    // The loop that tests/mcu/ repeats on the host, statement for statement.
     let mut hash = HASH_SEED;
     let mut seen = Flags::NONE;
     let mut iterations_max: u8 = 0;
