@@ -27,7 +27,7 @@ use crate::exp_table;
 use crate::real::Real;
 
 /// The fixed bound on Newton iterations per step.
-pub const MAX_ITERATIONS: u8 = 24;
+pub const MAX_ITERATIONS: u8 = 16;
 
 /// The relative residual at which the iteration stops: 1e-13 in f64, 4e-6 in f32 (a few
 /// rounding errors of the terms of f, which is what f32 can resolve).
@@ -126,7 +126,7 @@ fn iterate<T: Real>(a: T, b: T, c: T, upper: T, guess: T) -> DiodeSolution<T> {
     let mut x = if upper < T::from_f64(-40.0) {
         upper
     } else {
-        guess.clamp_to(-T::MAX, upper)
+        start(a, b, c, inv_a, upper, guess)
     };
     let mut best = Iterate {
         x,
@@ -202,6 +202,27 @@ fn iterate<T: Real>(a: T, b: T, c: T, upper: T, guess: T) -> DiodeSolution<T> {
         x = next;
     }
     best.solution()
+}
+
+/// Where [`iterate`] starts: the warm start `guess` where it lies left of a closed-form bound
+/// on the root, else that bound, so that a step on which the diode starts or stops conducting
+/// (its warm start extrapolated from the other regime) starts next to the root.
+///
+/// The bound is the root of the linearised equation, x_lin = (c − a)/(a + b): e^x ≥ 1 + x gives
+/// f(x_lin) = a·(e^x_lin − 1 − x_lin) ≥ 0, so the root is ≤ x_lin, and close to it where x is
+/// small. Where x_lin > 1 and c > a, ln(c/a) bounds the root too (a·e^x = c − b·x < c for
+/// x > 0) and is the closer one where the exponential carries the current. Both only choose the
+/// start; the bracket stays (−MAX, c/b].
+#[inline]
+fn start<T: Real>(a: T, b: T, c: T, inv_a: T, upper: T, guess: T) -> T {
+    let bound = ((c - a) / (a + b)).min(upper);
+    if guess < bound {
+        guess.max(-T::MAX)
+    } else if bound > T::ONE && c > a {
+        bound.min((c * inv_a).ln())
+    } else {
+        bound
+    }
 }
 
 /// The last iterate of [`iterate`], its residual as misfit and scale (|f| and the sum of the

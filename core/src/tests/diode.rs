@@ -80,7 +80,7 @@ proptest! {
 
     /// The raw equation a·E(x) + b·x = c from any start: a = Is ∈ [1e-12, 1e-5] A,
     /// b ∈ [1e-16, 1] A, c ∈ ±1 A, guesses anywhere in ±1e3 (|φD| ≤ 25 V) or far out, within
-    /// 12 iterations (half the bound).
+    /// 12 iterations (three quarters of the bound).
     #[test]
     fn equation_converges_from_any_guess(
         a in log_uniform(1e-12, 1e-5), b in log_uniform(1e-16, 1.0), c_mag in log_uniform(1e-14, 1.0),

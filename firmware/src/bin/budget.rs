@@ -35,7 +35,7 @@ const STEPS_PER_CYCLE: u32 = 1000;
 const STEPS: u32 = 201_000;
 /// Bytes of stack painted below the measuring loop (far more than a step needs).
 const PAINT_DEPTH: usize = 4096;
-/// Bins of the per-iteration breakdown (the diode solve stops at 24 iterations).
+/// Bins of the per-iteration breakdown (the diode solve stops at `MAX_ITERATIONS`).
 const BINS: usize = internals::MAX_ITERATIONS as usize + 1;
 
 #[entry]
