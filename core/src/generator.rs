@@ -43,6 +43,7 @@ mod accounting;
 mod derived;
 mod failure;
 mod node;
+mod permittivity_track;
 mod readout;
 mod stages;
 
@@ -154,6 +155,8 @@ pub struct Generator<T, const N: usize> {
     strength_age: u16,
     /// k_el/k_mech at the current state (the stability margin is 1 − this).
     instability: T,
+    /// atan of the electrostrictive permittivity's argument at the current state.
+    permittivity_atan: permittivity_track::AtanTrack<T>,
 }
 
 impl<T: Real, const N: usize> Generator<T, N> {
@@ -218,6 +221,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             inv_strength: T::ZERO,
             strength_age: 0,
             instability: T::ZERO,
+            permittivity_atan: permittivity_track::AtanTrack::default(),
         };
         model.refresh_strength(initial.stretch);
         model.start(&initial);

@@ -108,7 +108,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         // 1. Viscous stretches.
         let (lv1, inv_lv1) = self.viscous_update(a.h, &kin1, &mut flags);
         // 2. Charge: the implicit update at C(λ1) exact.
-        let inv_cap = self.inverse_capacitance(&kin1);
+        let inv_cap = self.inverse_capacitance_advancing(&kin1);
         self.prepare_leak(inv_cap, &kin1);
         let update = self.charge_update(a.h, a.battery, inv_cap);
         // 3. Node, and the charge from the BDF2 relation.
@@ -180,7 +180,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// so 1/C = H0/(ε0 L0² · scale) · (scale/ε_r) · 1/shape with ε_r's numerator `scale`
     /// folded into the constant and 1/shape = λ⁻⁴ (equibiaxial) or λ⁻¹ (uniaxial).
     #[inline(always)]
-    fn inverse_capacitance(&self, kin: &Kinematics<T>) -> T {
+    pub(super) fn inverse_capacitance(&self, kin: &Kinematics<T>) -> T {
         let p = &self.params.permittivity;
         self.derived.inv_capacitance_scale * p.inverse_relative_unscaled(kin.i1) * kin.inv_shape
     }
@@ -314,6 +314,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// powers the first step's trapezoids start from.
     pub(super) fn start(&mut self, initial: &InitialState<T, N>) {
         let kin = self.kin;
+        self.reset_permittivity_track(&kin);
         let inv_cap = self.inverse_capacitance(&kin);
         let battery = initial.battery_v;
         self.prepare_leak(inv_cap, &kin);
