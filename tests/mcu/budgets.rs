@@ -4,19 +4,20 @@ use crate::firmware::budget_run;
 use crate::records::{get, line_with, number};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
-/// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins and the
-/// cycle boundary without copies (`budget` image: HYP 580.0 / 1250, VC 692.9 / 1366, VE
-/// 757.9 / 1267; BENCHMARKS.md has the figures before) plus 3 % on the average and 5 % on the
-/// largest step, rounded up. They guard against regressions; lower them when the core gets
-/// faster.
+/// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
+/// start from its closed-form bounds and VE's carried arctangent (`budget` image: HYP
+/// 582.4 / 1055, VC 695.2 / 1187, VE 748.8 / 1233; BENCHMARKS.md has the figures before) plus
+/// 3 % on the average and 5 % on the largest step, rounded up, where that is below the
+/// previous budget (HYP's and VC's averages, 580.0 and 692.9 before, keep theirs). They guard
+/// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 598, 1313), ("VC", 714, 1435), ("VE", 781, 1331)];
+    [("HYP", 598, 1108), ("VC", 714, 1247), ("VE", 772, 1295)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
 const TARGETS: [(&str, u32); 3] = [("HYP", 330), ("VC", 420), ("VE", 450)];
 
-/// Stack one step may use, bytes (measured: 304 B HYP, 328 B VC and VE).
+/// Stack one step may use, bytes (measured: 312 B HYP, 336 B VC and VE).
 const STACK_BUDGET: usize = 512;
 
 #[test]
