@@ -2,27 +2,24 @@
 //! count N (0 … 8 Maxwell branches; 0 = HYP) and precision (f32, f64).
 //!
 //! The excitation is evaluated in f64 at the step ends t_k = k·dt (a trace through its PCHIP
-//! interpolant) and rounded to the core's precision, a chunk of steps at a time. The inner loop
-//! does no allocation except to store a requested sample or a closed cycle, builds a step's
+//! interpolant) and rounded to the core's precision, a chunk of steps at a time, or read from a
+//! table of one period when it has one on the grid ([`crate::signal::StepPeriod`]). The inner
+//! loop does no allocation except to store a requested sample or a closed cycle, builds a step's
 //! full output only when a grid samples it, and touches the progress bar once per 16 384 steps.
 
+pub use crate::core_tally::sample;
+use crate::core_tally::Tally;
 use crate::engine::Precision;
 use crate::error::{HostError, InternalError};
 use crate::progress::Progress;
-use crate::record::Sample;
-use crate::request::{Grid, Outcome, Request};
-use deg_core::{Flags, Generator, InitialState, Margins, Real, StepInput, StepOutput};
+use crate::request::{Outcome, Request};
+use crate::step_inputs::StepInputs;
+use deg_core::{Energies, Generator, InitialState, Real};
 
 /// The largest branch count the dispatcher supports.
 pub const MAX_BRANCHES: usize = 8;
 
-/// Status bits counted per step (everything but CONDUCTING and CYCLE_CLOSED, which are normal).
-const COUNTED: u16 = !(Flags::CONDUCTING.bits() | Flags::CYCLE_CLOSED.bits());
-
 const PROGRESS_STRIDE: u64 = 1 << 14;
-
-/// Steps whose inputs are evaluated together before they are stepped.
-const CHUNK: u64 = 256;
 
 /// Runs the request on the core in `precision`.
 pub fn run(
@@ -60,42 +57,53 @@ fn run_dispatched(
     }
 }
 
-/// The window events as (step, is_start), ends before starts at the same step, and the first
+/// The window events as (step, is_start), ends before starts at the same step, from the first
 /// one to handle (a window from t = 0 needs no start: the model's window starts empty).
-fn window_events(request: &Request<'_>) -> (Vec<(u64, bool)>, usize) {
-    let mut events: Vec<(u64, bool)> = request
-        .windows
-        .iter()
-        .flat_map(|w| [(w.start, true), (w.end, false)])
-        .collect();
-    events.sort_by_key(|&(k, start)| (k, start));
-    let first = events.iter().take_while(|&&e| e == (0, true)).count();
-    (events, first)
+struct WindowEvents {
+    events: Vec<(u64, bool)>,
+    next: usize,
 }
 
-/// The inputs of steps `first..=last` (the excitation at t = k·dt).
-fn fill_inputs<T: Real>(
-    inputs: &mut Vec<StepInput<T>>,
-    request: &Request<'_>,
-    (first, last): (u64, u64),
-    dt: T,
-) {
-    let excitation = request.excitation;
-    inputs.clear();
-    inputs.extend((first..=last).map(|k| {
-        let t = k as f64 * request.dt_s;
-        StepInput {
-            stretch: T::from_f64(excitation.stretch(t)),
-            battery_v: T::from_f64(excitation.battery_v(t)),
-            dt_s: dt,
+impl WindowEvents {
+    fn new(request: &Request<'_>) -> Self {
+        let mut events: Vec<(u64, bool)> = request
+            .windows
+            .iter()
+            .flat_map(|w| [(w.start, true), (w.end, false)])
+            .collect();
+        events.sort_by_key(|&(k, start)| (k, start));
+        let next = events.iter().take_while(|&&e| e == (0, true)).count();
+        WindowEvents { events, next }
+    }
+
+    /// The step after which the next event happens (u64::MAX when none is left).
+    fn next_step(&self) -> u64 {
+        self.events.get(self.next).map_or(u64::MAX, |e| e.0)
+    }
+
+    /// Starts or closes the windows whose events fall on step `k`, the model just past it.
+    fn handle<T: Real, const N: usize>(
+        &mut self,
+        k: u64,
+        model: &mut Generator<T, N>,
+        windows: &mut Vec<Energies<f64>>,
+    ) {
+        while let Some(&(_, start)) = self.events.get(self.next).filter(|e| e.0 == k) {
+            if start {
+                model.reset_window();
+            } else {
+                windows.push(model.take_window().to_f64());
+            }
+            self.next += 1;
         }
-    }));
+    }
 }
 
 /// The run for one compiled (T, N): the inputs of a chunk of steps are evaluated first (the
-/// excitation's arithmetic apart from the step's dependent chain), then the chunk goes through
-/// [`Generator::run`], which builds a full output only for the steps a grid samples. Chunks end
-/// at window events, which need the model between steps.
+/// excitation's arithmetic apart from the step's dependent chain) or read from the drive's table
+/// of one period ([`StepInputs`]), then the chunk goes through [`Generator::run`], which builds
+/// a full output only for the steps a grid samples. Chunks end at window events, which need the
+/// model between steps.
 fn run_typed<T: Real, const N: usize>(
     request: &Request<'_>,
     progress: &Progress,
@@ -104,155 +112,42 @@ fn run_typed<T: Real, const N: usize>(
         .spec
         .to_params::<T, N>()
         .ok_or(InternalError::BranchDispatch)?;
-    let excitation = request.excitation;
-    let mut initial = InitialState::relaxed(T::from_f64(excitation.stretch(0.0)));
-    initial.battery_v = T::from_f64(excitation.battery_v(0.0));
+    let mut inputs = StepInputs::<T>::new(request.excitation, request.dt_s, request.steps);
+    let start = inputs.at(0);
+    let mut initial = InitialState::relaxed(start.stretch);
+    initial.battery_v = start.battery_v;
     let mut model: Generator<T, N> = Generator::new(params, initial)?;
-
-    let mut recorder = Recorder::new(&request.grids);
-    recorder.offer(0, 0.0, &model.output_now(), &model.margins());
-    let (events, mut next_event) = window_events(request);
+    let mut tally = Tally::new(request);
+    tally.start(&model);
+    let mut events = WindowEvents::new(request);
     let mut windows = Vec::with_capacity(request.windows.len());
-    let mut cycles = Vec::new();
-    let mut flag_counts = [0u64; 16];
-    let dt = T::from_f64(request.dt_s);
-    let mut inputs = Vec::with_capacity(CHUNK as usize);
     progress.start(request.steps, "core");
     let mut first = 1;
     while first <= request.steps {
-        let event_step = events.get(next_event).map_or(u64::MAX, |e| e.0);
-        let last = (first + CHUNK - 1)
-            .min(request.steps)
-            .min(event_step.max(first));
-        fill_inputs(&mut inputs, request, (first, last), dt);
+        let chunk = inputs.chunk(first, request.steps.min(events.next_step().max(first)));
+        let last = first + chunk.len() as u64 - 1;
         let mut k = first;
-        model.run(inputs.iter().copied(), |g, flags| {
-            let bits = flags.bits() & COUNTED;
-            if bits != 0 {
-                count_bits(&mut flag_counts, bits);
-            }
-            if request.cycles && flags.contains(Flags::CYCLE_CLOSED) {
-                if let Some(c) = g.cycles().last() {
-                    cycles.push(c.to_f64());
-                }
-            }
-            if k >= recorder.next {
-                recorder.offer(k, k as f64 * request.dt_s, &g.output_now(), &g.margins());
-            }
+        model.run(chunk.iter().copied(), |g, flags| {
+            tally.step(k, g, flags);
             k += 1;
         });
-        while next_event < events.len() && events[next_event].0 == last {
-            if events[next_event].1 {
-                model.reset_window();
-            } else {
-                windows.push(model.take_window().to_f64());
-            }
-            next_event += 1;
-        }
+        events.handle(last, &mut model, &mut windows);
         if last / PROGRESS_STRIDE != (first - 1) / PROGRESS_STRIDE {
             progress.set(last);
         }
         first = last + 1;
     }
     progress.finish();
-    Ok(Outcome {
-        samples: recorder.samples,
-        windows,
-        cycles,
-        flag_counts,
-        steps: request.steps,
-    })
-}
-
-#[inline]
-fn count_bits(counts: &mut [u64; 16], mut bits: u16) {
-    while bits != 0 {
-        counts[bits.trailing_zeros() as usize] += 1;
-        bits &= bits - 1;
-    }
-}
-
-/// Collects the samples of each grid.
-struct Recorder {
-    grids: Vec<Grid>,
-    /// Next step index per grid (u64::MAX when done).
-    pending: Vec<u64>,
-    /// The smallest of `pending`.
-    next: u64,
-    samples: Vec<Vec<Sample>>,
-}
-
-impl Recorder {
-    fn new(grids: &[Grid]) -> Self {
-        let pending: Vec<u64> = grids.iter().map(|g| g.start).collect();
-        Recorder {
-            grids: grids.to_vec(),
-            next: pending.iter().copied().min().unwrap_or(u64::MAX),
-            pending,
-            samples: grids.iter().map(|g| Vec::with_capacity(g.len())).collect(),
-        }
-    }
-
-    fn offer<T: Real, const N: usize>(
-        &mut self,
-        k: u64,
-        t: f64,
-        out: &StepOutput<T, N>,
-        margins: &Margins<T>,
-    ) {
-        if k < self.next {
-            return;
-        }
-        for ((g, pending), samples) in self
-            .grids
-            .iter()
-            .zip(self.pending.iter_mut())
-            .zip(self.samples.iter_mut())
-        {
-            if k == *pending {
-                samples.push(sample(t, out, margins));
-                *pending = match k.checked_add(g.every) {
-                    Some(n) if n <= g.end => n,
-                    _ => u64::MAX,
-                };
-            }
-        }
-        self.next = self.pending.iter().copied().min().unwrap_or(u64::MAX);
-    }
-}
-
-/// A core output and the state's failure margins ([`Generator::margins`]) as a [`Sample`] at
-/// time `t` (s; the grid time, exact in f64).
-pub fn sample<T: Real, const N: usize>(
-    t: f64,
-    o: &StepOutput<T, N>,
-    margins: &Margins<T>,
-) -> Sample {
-    Sample {
-        t,
-        stretch: o.stretch.to_f64(),
-        battery_v: o.battery_v.to_f64(),
-        phi_c_v: o.phi_c_v.to_f64(),
-        node_v: o.node_v.to_f64(),
-        charge_c: o.charge_c.to_f64(),
-        capacitance_f: o.capacitance_f.to_f64(),
-        i_diode_a: o.i_diode_a.to_f64(),
-        i_load_a: o.i_load_a.to_f64(),
-        i_rs_a: o.i_rs_a.to_f64(),
-        stress_1_pa: o.stress_1_pa.to_f64(),
-        stress_2_pa: o.stress_2_pa.to_f64(),
-        viscous_stretch: o.viscous_stretch.iter().map(|v| v.to_f64()).collect(),
-        margins: crate::failure::widen_margins(margins),
-        flags: o.flags.bits(),
-    }
+    Ok(tally.outcome(windows, request.steps))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::{ModelSpec, PaperModel};
-    use crate::request::StepRange;
+    use crate::request::{Grid, StepRange};
     use crate::signal::CosineExcitation;
+    use deg_core::StepInput;
 
     fn request<'a>(spec: &'a ModelSpec, exc: &'a CosineExcitation, steps: u64) -> Request<'a> {
         Request {
@@ -299,8 +194,16 @@ mod tests {
         let p = spec.to_params::<f64, 1>().unwrap();
         let mut g: Generator<f64, 1> = Generator::new(p, InitialState::relaxed(2.5)).unwrap();
         use crate::signal::Excitation;
+        // The drive's table of one period from the ramp's end on (steps 500 … 1499).
+        assert_eq!(
+            exc.step_period(1e-3),
+            Some(crate::signal::StepPeriod {
+                steps: 1000,
+                from: 500
+            })
+        );
         for k in 1..=2000u64 {
-            let t = k as f64 * 1e-3;
+            let t = (if k < 500 { k } else { 500 + (k - 500) % 1000 }) as f64 * 1e-3;
             g.step(StepInput {
                 stretch: exc.stretch(t),
                 battery_v: exc.battery_v(t),

@@ -10,6 +10,7 @@
 pub mod choice;
 pub mod control_run;
 pub mod core_run;
+mod core_tally;
 pub mod cycle_row;
 pub mod engine;
 pub mod error;
@@ -26,6 +27,7 @@ pub mod report;
 pub mod request;
 pub mod signal;
 pub mod simulation;
+mod step_inputs;
 pub mod timeseries;
 
 pub use deg_core as core;

@@ -14,7 +14,28 @@ pub trait Excitation: Sync {
     /// Times in (0, t_end) where the signal's first derivative jumps (the battery ramp's end),
     /// ascending. An ODE solver should stop there.
     fn breakpoints(&self, t_end: f64) -> Vec<f64>;
+    /// The period of the signal sampled at the step ends t_k = k·dt, if it has one that a host
+    /// may tabulate instead of evaluating the signal at every step (None: it has none).
+    fn step_period(&self, _dt_s: f64) -> Option<StepPeriod> {
+        None
+    }
 }
+
+/// The signal's period on the step grid t_k = k·dt: from step `from` on, step k has the values
+/// of step k − `steps`, the phase 2π·(k mod `steps`)/`steps` being reduced exactly instead of
+/// through the rounding of k·dt and 2π·f·t (the two differ by that rounding only, a few ulp of
+/// the phase after a thousand periods).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StepPeriod {
+    /// Steps per period, ≥ 2.
+    pub steps: u64,
+    /// The first step of the periodic part (the battery ramp is over by then).
+    pub from: u64,
+}
+
+/// The longest period [`CosineExcitation::step_period`] offers: a table of 2^16 inputs
+/// (1.5 MiB in f64) is the most a run fills in place of as many cosines per period.
+pub const MAX_PERIOD_STEPS: u64 = 1 << 16;
 
 /// The paper's drive: λ = λo − Λ cos(2π f t) and a battery ramp 0 → φo over `ramp_s`
 /// (the paper's T/2) (docs/model.md §4, §7).
@@ -62,6 +83,29 @@ impl Excitation for CosineExcitation {
         } else {
             vec![]
         }
+    }
+    /// Periodic on the grid when a cycle is a whole number N of steps to rounding
+    /// (|N·f·dt − 1| ≤ 4 ε, as for dt = 1/(f·N)), from the first step with t_k ≥ the ramp's end.
+    fn step_period(&self, dt_s: f64) -> Option<StepPeriod> {
+        let cycles_per_step = self.frequency_hz * dt_s;
+        let n = (1.0 / cycles_per_step).round();
+        let whole = (n * cycles_per_step - 1.0).abs() <= 4.0 * f64::EPSILON;
+        let ramp_steps = (self.ramp_s / dt_s).ceil(); // NaN is outside the range below
+        if !whole
+            || !(2.0..=MAX_PERIOD_STEPS as f64).contains(&n)
+            || !(f64::NEG_INFINITY..1e15).contains(&ramp_steps)
+        {
+            return None;
+        }
+        // The first k with k·dt ≥ ramp_s as `ramp` rounds it (ceil is off by one at most).
+        let mut from = (ramp_steps.max(0.0) as u64).saturating_sub(1);
+        while (from as f64 * dt_s) < self.ramp_s {
+            from += 1;
+        }
+        Some(StepPeriod {
+            steps: n as u64,
+            from,
+        })
     }
 }
 
