@@ -1,7 +1,8 @@
 //! The 201 s paper run (λo = 3, Λ = 0.5, f = 1 Hz, Rext = 0.1 GΩ, VE, 1 kHz) through the host's
-//! engine interface (`deg_sim::simulation::run`, the excitation in f64 through its trait object,
-//! the window [200, 201] s), as the least CPU time of 15 runs, so that a loaded machine's
-//! waiting for a CPU is not counted (the criterion bench `host_runs` gives the mean):
+//! engine interface (`deg_sim::simulation::run`: the excitation in f64 through its trait object
+//! for the first period, then read from its table of one period; the window [200, 201] s), as
+//! the least CPU time of 15 runs, so that a loaded machine's waiting for a CPU is not counted
+//! (the criterion bench `host_runs` gives the mean):
 //! `cargo run --release -p deg-sim --example time_host_run`
 use deg_sim::engine::{Engine, Precision};
 use deg_sim::model::{ModelSpec, PaperModel};
