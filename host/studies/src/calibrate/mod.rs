@@ -18,4 +18,5 @@ pub mod permittivity;
 pub mod plot;
 pub mod report;
 pub mod synth;
+mod table;
 pub mod tensile;
