@@ -5,7 +5,7 @@ use deg_sim::output::{self, check_not_input};
 use deg_sim::HostError;
 use deg_studies::calibrate::report;
 use deg_studies::calibrate::{data, mechanical, permittivity, plot, synth};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Output format of a fit on stdout.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -97,53 +97,14 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
             out,
             plot,
             format,
-        } => {
-            if *branches > mechanical::MAX_BRANCHES {
-                return Err(HostError::Usage(format!(
-                    "--branches {branches}: at most {} branches",
-                    mechanical::MAX_BRANCHES
-                )));
-            }
-            check_not_input(out.as_deref(), &[data.as_path()])?;
-            let d = data::read_tensile(data)?;
-            let fit = mechanical::fit(&d, *branches).map_err(|e| of_data(e, data))?;
-            if let Some(p) = out {
-                write_text(p, report::mechanical_toml(&fit, &d).as_bytes())?;
-            }
-            if let Some(p) = plot {
-                plot::write_plots(p, &plot::mechanical_figure(&fit, &d))?;
-            }
-            Ok(match format {
-                Format::Table => report::mechanical_table(&fit, &d),
-                Format::Json => report::mechanical_json(&fit) + "\n",
-            })
-        }
+        } => render_mechanical(data, *branches, (out.as_deref(), plot.as_deref()), *format),
         CalibrateCommand::Permittivity {
             data,
             a,
             out,
             plot,
             format,
-        } => {
-            if !(a.is_finite() && *a > 0.0) {
-                return Err(HostError::Usage(format!(
-                    "--a {a}: must be a finite number > 0"
-                )));
-            }
-            check_not_input(out.as_deref(), &[data.as_path()])?;
-            let d = data::read_permittivity(data)?;
-            let fit = permittivity::fit(&d, *a).map_err(|e| of_data(e, data))?;
-            if let Some(p) = out {
-                write_text(p, report::permittivity_toml(&fit, &d).as_bytes())?;
-            }
-            if let Some(p) = plot {
-                plot::write_plots(p, &plot::permittivity_figure(&fit, &d))?;
-            }
-            Ok(match format {
-                Format::Table => report::permittivity_table(&fit, &d),
-                Format::Json => report::permittivity_json(&fit) + "\n",
-            })
-        }
+        } => render_permittivity(data, *a, (out.as_deref(), plot.as_deref()), *format),
         CalibrateCommand::Synth { out_dir } => {
             let t = out_dir.join("tensile.csv");
             let p = out_dir.join("permittivity.csv");
@@ -158,6 +119,64 @@ pub fn render(cmd: &CalibrateCommand) -> Result<String, HostError> {
             Ok(format!("wrote {} and {}\n", t.display(), p.display()))
         }
     }
+}
+
+/// The output files of a fit: the scenario TOML fragment and the plots' base path.
+type Outputs<'a> = (Option<&'a Path>, Option<&'a Path>);
+
+/// `deg calibrate mechanical`.
+fn render_mechanical(
+    data: &Path,
+    branches: usize,
+    (out, plot): Outputs<'_>,
+    format: Format,
+) -> Result<String, HostError> {
+    if branches > mechanical::MAX_BRANCHES {
+        return Err(HostError::Usage(format!(
+            "--branches {branches}: at most {} branches",
+            mechanical::MAX_BRANCHES
+        )));
+    }
+    check_not_input(out, &[data])?;
+    let d = data::read_tensile(data)?;
+    let fit = mechanical::fit(&d, branches).map_err(|e| of_data(e, data))?;
+    if let Some(p) = out {
+        write_text(p, report::mechanical_toml(&fit, &d).as_bytes())?;
+    }
+    if let Some(p) = plot {
+        plot::write_plots(p, &plot::mechanical_figure(&fit, &d))?;
+    }
+    Ok(match format {
+        Format::Table => report::mechanical_table(&fit, &d),
+        Format::Json => report::mechanical_json(&fit) + "\n",
+    })
+}
+
+/// `deg calibrate permittivity`.
+fn render_permittivity(
+    data: &Path,
+    a: f64,
+    (out, plot): Outputs<'_>,
+    format: Format,
+) -> Result<String, HostError> {
+    if !(a.is_finite() && a > 0.0) {
+        return Err(HostError::Usage(format!(
+            "--a {a}: must be a finite number > 0"
+        )));
+    }
+    check_not_input(out, &[data])?;
+    let d = data::read_permittivity(data)?;
+    let fit = permittivity::fit(&d, a).map_err(|e| of_data(e, data))?;
+    if let Some(p) = out {
+        write_text(p, report::permittivity_toml(&fit, &d).as_bytes())?;
+    }
+    if let Some(p) = plot {
+        plot::write_plots(p, &plot::permittivity_figure(&fit, &d))?;
+    }
+    Ok(match format {
+        Format::Table => report::permittivity_table(&fit, &d),
+        Format::Json => report::permittivity_json(&fit) + "\n",
+    })
 }
 
 /// Writes `text` to `path` (committed with the command's other outputs).

@@ -4,6 +4,7 @@ use super::{emit, json_text, note};
 use clap::{Args, ValueEnum};
 use deg_scenario::preflight::{check_work, Work};
 use deg_sim::error::HostError;
+use deg_sim::model::PaperModel;
 use deg_sim::output;
 use deg_sim::progress::Progress;
 use deg_studies::paper::{self, rows, Options};
@@ -127,23 +128,7 @@ pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
             dir.display()
         ));
     }
-    if !r.core_check.is_empty() {
-        let worst = r
-            .core_check
-            .iter()
-            .map(|c| (c.4 - c.5).abs())
-            .fold(0.0, f64::max);
-        let mut s = format!(
-            "core check: η of the maps ({} steps/cycle) against the reference at {} points: max |Δη| = {:.4} pp",
-            a.steps_per_cycle,
-            r.core_check.len(),
-            worst
-        );
-        if worst.is_nan() {
-            let _ = write!(s, " (a run failed)");
-        }
-        note(&s);
-    }
+    core_check_note(&r.core_check, a.steps_per_cycle);
     note(&format!(
         "computed in {:.1} s ({:.1} s in total)",
         r.compute_s,
@@ -156,4 +141,21 @@ pub fn execute(a: &PaperArgs) -> Result<(), HostError> {
         PaperFormat::Markdown => rows::markdown(&r.rows),
     };
     emit(None, &text)
+}
+
+/// The note on the maps' check against the reference: the largest |Δη| over the checked points.
+fn core_check_note(check: &[(PaperModel, f64, f64, f64, f64, f64)], steps_per_cycle: u32) {
+    if check.is_empty() {
+        return;
+    }
+    let worst = check.iter().map(|c| (c.4 - c.5).abs()).fold(0.0, f64::max);
+    let mut s = format!(
+        "core check: η of the maps ({steps_per_cycle} steps/cycle) against the reference at {} points: max |Δη| = {:.4} pp",
+        check.len(),
+        worst
+    );
+    if worst.is_nan() {
+        let _ = write!(s, " (a run failed)");
+    }
+    note(&s);
 }

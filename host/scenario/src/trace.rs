@@ -72,19 +72,7 @@ pub fn parse(
         .trim(csv::Trim::All)
         .from_reader(bytes);
     let mut lines = Lines::new(bytes, false);
-    let header = reader
-        .headers()
-        .map_err(|e| {
-            err(
-                lines.of(e.position()),
-                format!(
-                    "cannot read the header row: {}",
-                    read_error(&e, &csv::StringRecord::new())
-                ),
-            )
-        })?
-        .clone();
-    let header_line = lines.of(header.position());
+    let (header, header_line) = header_of(path, &mut reader, &mut lines)?;
     let (columns, warnings) = Columns::of(path, &header, header_line)?;
     let mut rows = Rows::default();
     let mut record = csv::StringRecord::new();
@@ -128,6 +116,29 @@ pub fn parse(
         ));
     }
     Ok(rows.into_trace(path, columns.battery.is_some(), ramp, warnings))
+}
+
+/// The header row of a trace and its line.
+fn header_of(
+    path: &Path,
+    reader: &mut csv::Reader<&[u8]>,
+    lines: &mut Lines<'_>,
+) -> Result<(csv::StringRecord, usize), HostError> {
+    let header = reader
+        .headers()
+        .map_err(|e| {
+            HostError::input(
+                path,
+                Some(lines.of(e.position())),
+                format!(
+                    "cannot read the header row: {}",
+                    read_error(&e, &csv::StringRecord::new())
+                ),
+            )
+        })?
+        .clone();
+    let line = lines.of(header.position());
+    Ok((header, line))
 }
 
 /// The columns of a trace, by index in its header.

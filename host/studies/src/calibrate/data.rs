@@ -15,7 +15,7 @@ use deg_sim::error::HostError;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use super::table::{column, find, number, read_table, unique};
+use super::table::{column, find, number, read_table, unique, Table};
 use super::tensile::time_at;
 
 /// One constant-strain-rate test.
@@ -88,21 +88,7 @@ pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, Host
     )?;
     let i_rate = column(path, &t, "strain_rate_per_s", TENSILE_COLUMNS)?;
     let i_stress = column(path, &t, "nominal_stress_pa", TENSILE_COLUMNS)?;
-    let (i_x, by_time) = match (find(&t, "time_s"), find(&t, "stretch")) {
-        (Some(i), _) => (i, true),
-        (None, Some(i)) => (i, false),
-        (None, None) => {
-            return Err(HostError::input(
-                path,
-                Some(t.header_line),
-                format!(
-                    "missing column `time_s` or `stretch` (header has: {}; expected columns: \
-                     {TENSILE_COLUMNS})",
-                    t.header.join(", ")
-                ),
-            ))
-        }
-    };
+    let (i_x, by_time) = time_or_stretch(path, &t)?;
     let x_name = if by_time { "time_s" } else { "stretch" };
     let mut curves: Vec<TensileCurve> = Vec::new();
     let mut last_line = t.header_line;
@@ -143,6 +129,24 @@ pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, Host
         curves,
         last_line,
     })
+}
+
+/// The column of the sample's abscissa and whether it is `time_s` (else `stretch`): `time_s`
+/// if both are present.
+fn time_or_stretch(path: &Path, t: &Table) -> Result<(usize, bool), HostError> {
+    match (find(t, "time_s"), find(t, "stretch")) {
+        (Some(i), _) => Ok((i, true)),
+        (None, Some(i)) => Ok((i, false)),
+        (None, None) => Err(HostError::input(
+            path,
+            Some(t.header_line),
+            format!(
+                "missing column `time_s` or `stretch` (header has: {}; expected columns: \
+                 {TENSILE_COLUMNS})",
+                t.header.join(", ")
+            ),
+        )),
+    }
 }
 
 /// The time of a tensile sample at `line`: `x` itself (`by_time`) or the time at which the
