@@ -1,8 +1,10 @@
 //! `deg calibrate`: the subcommands and their outputs (the fits are
 //! [`deg_studies::calibrate`]).
 
+use deg_scenario::preflight::{check_work, Work};
 use deg_sim::output::{self, check_not_input};
 use deg_sim::HostError;
+use deg_studies::calibrate::optimize::max_evaluations;
 use deg_studies::calibrate::report;
 use deg_studies::calibrate::{data, mechanical, permittivity, plot, synth};
 use std::path::{Path, PathBuf};
@@ -139,6 +141,15 @@ fn render_mechanical(
     }
     check_not_input(out, &[data])?;
     let d = data::read_tensile(data)?;
+    // Each evaluation integrates every sample's branches: about 2 core steps per sample and
+    // model term (the synthetic 120 samples at 1 and 3 branches, 551 and 5212 evaluations).
+    let terms = d.points() as f64 * (1.0 + branches as f64);
+    check_fit(
+        max_evaluations(1 + 2 * branches),
+        2.0 * terms,
+        "the mechanical fit",
+        "use fewer samples or --branches",
+    )?;
     let fit = mechanical::fit(&d, branches).map_err(|e| of_data(e, data))?;
     if let Some(p) = out {
         write_text(p, report::mechanical_toml(&fit, &d).as_bytes())?;
@@ -166,6 +177,12 @@ fn render_permittivity(
     }
     check_not_input(out, &[data])?;
     let d = data::read_permittivity(data)?;
+    check_fit(
+        max_evaluations(4),
+        d.stretch.len() as f64,
+        "the permittivity fit",
+        "use fewer samples",
+    )?;
     let fit = permittivity::fit(&d, a).map_err(|e| of_data(e, data))?;
     if let Some(p) = out {
         write_text(p, report::permittivity_toml(&fit, &d).as_bytes())?;
@@ -177,6 +194,17 @@ fn render_permittivity(
         Format::Table => report::permittivity_table(&fit, &d),
         Format::Json => report::permittivity_json(&fit) + "\n",
     })
+}
+
+/// A fit's work before it starts: at most `evaluations` evaluations of `steps` core steps
+/// each ([`max_evaluations`]).
+fn check_fit(evaluations: f64, steps: f64, what: &str, change: &str) -> Result<(), HostError> {
+    check_work(&Work::runs(
+        steps,
+        evaluations,
+        format!("{what}'s up to {evaluations} evaluations of the model at every sample"),
+        change,
+    ))
 }
 
 /// Writes `text` to `path` (committed with the command's other outputs).

@@ -7,6 +7,7 @@ use super::{emit, json_text, print_warnings, Format};
 use clap::Args;
 use deg_plot::plot::Series;
 use deg_scenario::case::{cycle_windows, Case, Drive};
+use deg_scenario::preflight::{check_work, rounded, Work};
 use deg_sim::core_run;
 use deg_sim::error::{CompareError, HostError};
 use deg_sim::number::{derived, number};
@@ -72,6 +73,7 @@ pub struct CompareArgs {
 pub fn execute(a: &CompareArgs) -> Result<(), HostError> {
     let case = compared_case(a)?;
     let steps = case.steps()?;
+    check_work(&compare_work(&case, steps))?;
     check_args(a)?;
     let dt = case.dt_s();
     let progress = Progress::stderr();
@@ -129,6 +131,25 @@ fn compared_case(a: &CompareArgs) -> Result<Case, HostError> {
         ));
     }
     Ok(case)
+}
+
+/// Both engines' work before either starts: the core's run (twice on a trace, whose cycles
+/// are detected by a first run) and the reference over the same span.
+fn compare_work(case: &Case, steps: u64) -> Work {
+    let core_runs = match case.drive {
+        Drive::Trace(_) => 2.0,
+        Drive::Cosine(_) => 1.0,
+    };
+    let steps = steps as f64;
+    let (reference, how) = case.reference_work(steps);
+    Work::run(
+        core_runs * steps + reference,
+        format!(
+            "the comparison ({core_runs} core run(s) of {} steps, then the run {how})",
+            rounded(steps)
+        ),
+        "shorten --duration (or the trace), lower --window-start, lengthen --dt or loosen --rtol",
+    )
 }
 
 /// The core and the reference over the compared cycles, sampled at every core step.

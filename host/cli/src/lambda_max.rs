@@ -5,7 +5,7 @@ use super::args::{number_pair, si_number, ScenarioArgs};
 use super::{emit, json_text, ReportFormat};
 use crate::choice::choice;
 use clap::Args;
-use deg_scenario::preflight::{check_work, Work};
+use deg_scenario::preflight::{check_work, reference_work, Work};
 use deg_scenario::scenario::{resolve, DriveKind, Scenario};
 use deg_scenario::settings::{Engine, Origin, RunField};
 use deg_sim::error::HostError;
@@ -159,15 +159,30 @@ fn check_search(sc: &Scenario, cfg: &Config) -> Result<(), HostError> {
         .unwrap_or_else(|| lambda_max::default_bracket(sc.drive.mean));
     let evaluations =
         (2.0 + ((hi - lo) / cfg.tol).log2().ceil().max(0.0)).min(cfg.max_evaluations as f64);
-    let steps = (lambda_max::warmup_s(sc, cfg) + 2.0 * sc.period_s()) / sc.dt_s;
+    let span_s = lambda_max::warmup_s(sc, cfg) + 2.0 * sc.period_s();
+    let (steps, how, change) = match sc.engine {
+        Engine::Core => (
+            span_s / sc.dt_s,
+            String::new(),
+            "lower --warmup, widen --tol, narrow --bracket or lengthen --dt",
+        ),
+        Engine::Reference => {
+            let (work, how) = reference_work(span_s / sc.period_s(), sc.rtol);
+            (
+                work,
+                format!(" {how}"),
+                "lower --warmup, widen --tol, narrow --bracket or loosen --rtol",
+            )
+        }
+    };
     if !(evaluations.is_finite() && steps.is_finite()) {
         return Ok(()); // a bad --tol, --warmup or bracket is the search's own error
     }
     check_work(&Work::runs(
         steps,
         evaluations,
-        format!("the search's {evaluations} evaluations (warm-up and two periods each)"),
-        "lower --warmup, widen --tol, narrow --bracket or lengthen --dt",
+        format!("the search's {evaluations} evaluations (warm-up and two periods each{how})"),
+        change,
     ))
 }
 

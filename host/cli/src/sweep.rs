@@ -116,8 +116,17 @@ fn merge(m: &MergeArgs) -> Result<(), HostError> {
     deg_sim::output::check_not_input(m.out.as_deref(), &inputs)?;
     let mut parts = Vec::with_capacity(m.parts.len());
     for p in &m.parts {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| HostError::input(p, None, format!("cannot read the sweep part: {e}")))?;
+        let bytes = deg_scenario::input::read_lines(p, "sweep part")?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            HostError::input(
+                p,
+                None,
+                format!(
+                    "cannot read the sweep part: invalid UTF-8 at byte {}",
+                    e.utf8_error().valid_up_to()
+                ),
+            )
+        })?;
         parts.push((p.clone(), text));
     }
     emit(m.out.as_deref(), &shard::merge(&parts)?)
@@ -151,7 +160,7 @@ pub fn execute(a: &SweepArgs) -> Result<(), HostError> {
     let count = rows
         .as_ref()
         .map_or(sweep::point_count(x, a.y.as_ref()), |r| r.len());
-    sweep::check_work(case.steps()? as f64, count)?;
+    sweep::check_work(case.cost()?, count)?;
     let points = sweep::run_rows(&base, x, a.y.as_ref(), rows, &Progress::stderr())?;
     emit(a.out.as_deref(), &report(a, x, &points, &case)?)?;
     if let Some(plot) = &a.plot {

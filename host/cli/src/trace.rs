@@ -3,6 +3,7 @@
 
 use super::emit;
 use clap::{Args, Subcommand};
+use deg_scenario::preflight;
 use deg_scenario::si::si_number;
 use deg_scenario::waves::{HeelStrikes, WaveSettings, Waves};
 use deg_sim::error::HostError;
@@ -61,6 +62,12 @@ pub fn execute(command: &TraceCommand) -> Result<(), HostError> {
     match command {
         TraceCommand::Waves(a) => {
             check(a)?;
+            preflight::check_trace(
+                a.duration / a.sample + 1.0,
+                0.0,
+                preflight::WAVE_ROW_COST,
+                "the waves trace",
+            )?;
             let waves = Waves::new(WaveSettings::default(), a.seed);
             write(a, |t| waves.stretch_at(t))
         }
@@ -73,6 +80,12 @@ pub fn execute(command: &TraceCommand) -> Result<(), HostError> {
                 )));
             }
             let a = &h.trace;
+            preflight::check_trace(
+                a.duration / a.sample + 1.0,
+                a.duration * h.cadence,
+                preflight::HEEL_ROW_COST,
+                "the heel-strike trace",
+            )?;
             let strides = HeelStrikes::new(a.seed, a.duration, 3.0, h.cadence, 0.8);
             write(a, |t| strides.stretch_at(t))
         }
@@ -90,12 +103,6 @@ fn check(a: &TraceArgs) -> Result<(), HostError> {
         return Err(HostError::Usage(format!(
             "--sample must be finite, > 0 and at most --duration, got {}",
             a.sample
-        )));
-    }
-    if a.duration / a.sample > 1e8 {
-        return Err(HostError::Usage(format!(
-            "--duration/--sample gives more than 1e8 rows ({} / {})",
-            a.duration, a.sample
         )));
     }
     Ok(())

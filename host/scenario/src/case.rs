@@ -2,11 +2,12 @@
 //! [`Trace`], and how it maps onto the core's time grid t_k = k·dt (run length, energy window).
 
 use crate::effect::{without_effect, Driven};
-use crate::preflight::{check_work, rounded, trace_resolution, Work};
+use crate::preflight::{check_work, reference_work, rounded, trace_resolution, Work};
 use crate::scenario::{resolve, DriveKind, Scenario};
 use crate::settings::Settings;
 use crate::trace::{self, Trace, TraceLimits};
 use deg_core::CycleSummary;
+use deg_sim::engine::Engine;
 use deg_sim::error::{HostError, InternalError};
 use deg_sim::number::{derived, number};
 use deg_sim::progress::Progress;
@@ -184,7 +185,60 @@ impl Case {
             format!("the run ({} s at dt = {} s)", rounded(d), number(dt)),
             "shorten --duration (or the trace), lower --window-start or lengthen --dt",
         ))?;
+        if self.scenario.engine == Engine::Reference {
+            self.check_reference(steps, d)?;
+        }
         Ok(steps as u64)
+    }
+
+    /// The reference's work over `steps` steps (`duration_s`) against the limit; on a trace the
+    /// core's cycle detector runs first (replay), and counts too.
+    fn check_reference(&self, steps: f64, duration_s: f64) -> Result<(), HostError> {
+        let (work, how) = self.reference_work(steps);
+        let detector = match self.drive {
+            Drive::Trace(_) => steps,
+            Drive::Cosine(_) => 0.0,
+        };
+        check_work(&Work::run(
+            work + detector,
+            format!("the run ({} s) {how}", rounded(duration_s)),
+            "shorten --duration (or the trace), lower --window-start or loosen --rtol",
+        ))
+    }
+
+    /// The run's work on its engine, in core steps (checked by [`Case::steps`]): its steps on
+    /// the core; on the reference, the solver's steps over its periods
+    /// ([`crate::preflight::reference_work`]). What a sweep adds up over its points.
+    pub fn cost(&self) -> Result<f64, HostError> {
+        let steps = self.steps()? as f64;
+        Ok(match self.scenario.engine {
+            Engine::Core => steps,
+            Engine::Reference => self.reference_work(steps).0,
+        })
+    }
+
+    /// The reference solver's work over `steps` steps of the run at the scenario's rtol, in
+    /// core steps, and how it was counted.
+    pub fn reference_work(&self, steps: f64) -> (f64, String) {
+        reference_work(self.periods(steps), self.scenario.rtol)
+    }
+
+    /// The drive's periods over `steps` steps: f·t for the cosine; for a trace, its cycles
+    /// ([`crate::trace_features::cycles`]) in proportion to the part of it the run covers.
+    pub fn periods(&self, steps: f64) -> f64 {
+        let run_s = steps * self.dt_s();
+        match &self.drive {
+            Drive::Cosine(_) => run_s / self.scenario.period_s(),
+            Drive::Trace(trace) => {
+                let (t, y) = trace.excitation.stretch.samples();
+                let part = if trace.span_s > 0.0 {
+                    (run_s / trace.span_s).min(1.0)
+                } else {
+                    1.0
+                };
+                crate::trace_features::cycles(t, y) * part
+            }
+        }
     }
 
     /// The energy window, checked to lie inside the run.

@@ -75,8 +75,8 @@ pub(crate) fn listed<'a>(fields: impl IntoIterator<Item = &'a str>, separator: &
     parts.join(separator)
 }
 
-/// What a CSV reading error means, naming the column when known.
-pub(crate) fn read_error(e: &csv::Error, header: &csv::StringRecord) -> String {
+/// What a CSV reading error means, naming the column of `header` when known.
+pub fn read_error(e: &csv::Error, header: &csv::StringRecord) -> String {
     match e.kind() {
         csv::ErrorKind::Utf8 { err, .. } => {
             let field = err.field();

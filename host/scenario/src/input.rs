@@ -35,7 +35,14 @@ fn cannot(path: &Path, what: &str, e: &std::io::Error) -> HostError {
 /// The bytes of a line-oriented file (`what`: "trace", for messages), each line at most
 /// [`MAX_LINE_BYTES`] long.
 pub fn read_lines(path: &Path, what: &str) -> Result<Vec<u8>, HostError> {
-    let mut reader = BufReader::new(open(path, what)?);
+    read_lines_from(path, open(path, what)?, what)
+}
+
+/// The bytes of `reader`, each line at most [`MAX_LINE_BYTES`] long (`path` and `what` name
+/// the source in errors): a line past the limit is refused at its line, having read at most
+/// that much of it.
+pub fn read_lines_from(path: &Path, reader: impl Read, what: &str) -> Result<Vec<u8>, HostError> {
+    let mut reader = BufReader::new(reader);
     let mut bytes = Vec::new();
     let mut line = 1usize;
     loop {

@@ -8,7 +8,7 @@
 
 pub mod case;
 mod composed;
-mod csv_lines;
+pub mod csv_lines;
 pub mod effect;
 pub mod input;
 pub mod preflight;

@@ -43,6 +43,37 @@ pub const MAX_LINE_BYTES: usize = 64 * 1024;
 /// The largest scenario file (TOML) read, bytes (1 MiB; the presets are under 2 KiB).
 pub const MAX_SCENARIO_BYTES: u64 = 1024 * 1024;
 
+/// Solver steps of the reference per period of the drive at rtol 1e-8: 260 (the paper's 201 s
+/// run at 1 Hz takes about 52 000 BDF steps, `deg_sim::reference`). A trace's period is one of
+/// its cycles ([`crate::trace_features::cycles`]).
+pub const REFERENCE_STEPS_PER_PERIOD: f64 = 260.0;
+
+/// How the reference's steps grow as rtol tightens: ∝ (rtol / 1e-8)^−0.157 (52 000 steps at
+/// 1e-8, 107 000 at 1e-10 on the paper's run: ln(107/52)/ln(100) = 0.157).
+pub const REFERENCE_RTOL_EXPONENT: f64 = 0.157;
+
+/// The cost of one step of the reference solver in core steps: 11, the ratio of their CPU
+/// times per step, measured with the release build (`/usr/bin/time`, user time):
+/// `deg cycle --preset cycle-vc-1hz --window-start 2000` takes 0.20 s on the core (2.0·10⁶
+/// steps, 0.10 µs each) and 0.56 s with `--engine reference` (about 5.2·10⁵ solver steps,
+/// 1.08 µs each); with `--rext 1e-9`, a stiff circuit that stops at the solver's maximum of
+/// 10⁷ steps, 12.6 s (1.26 µs each). A stiff circuit takes more steps per period than the
+/// estimate, which is made for the paper's circuit.
+pub const REFERENCE_STEP_COST: f64 = 11.0;
+
+/// The most rows (and heel strides) `deg trace` makes, even with `--force`: 10⁸ (about 3 GB
+/// of CSV, held in memory until the file is committed whole).
+pub const MAX_TRACE_ROWS: f64 = 1.0e8;
+
+/// The cost of one row of `deg trace waves` in core steps: 13 (64 cosines and the CSV text;
+/// `deg trace waves --duration 10000`, 10⁶ rows, takes 1.32 s of user time in the release
+/// build, against 0.10 µs per core step).
+pub const WAVE_ROW_COST: f64 = 13.0;
+
+/// The cost of one row of `deg trace heel` in core steps: 4 (`deg trace heel --duration
+/// 10000`, 10⁶ rows, 0.42 s of user time). Each stride costs about one more.
+pub const HEEL_ROW_COST: f64 = 4.0;
+
 static FORCE: AtomicBool = AtomicBool::new(false);
 
 /// Lifts the work limit and the resolution floor for this process (the global `--force`).
@@ -91,6 +122,29 @@ impl Work {
     }
 }
 
+/// The reference solver's steps over `periods` periods of its drive at `rtol`
+/// ([`REFERENCE_STEPS_PER_PERIOD`], [`REFERENCE_RTOL_EXPONENT`]). What the run would take: the
+/// solver itself gives up at 10⁷ steps (`deg_sim::reference::SolverOptions::max_steps`).
+pub fn reference_solver_steps(periods: f64, rtol: f64) -> f64 {
+    REFERENCE_STEPS_PER_PERIOD * periods.max(1.0) * (rtol / 1.0e-8).powf(-REFERENCE_RTOL_EXPONENT)
+}
+
+/// The reference solver's work over `periods` periods at `rtol`, in core steps, and the words
+/// that say how it was counted ("on the reference (2.6e4 solver steps at rtol 1e-8, 12 core
+/// steps each)").
+pub fn reference_work(periods: f64, rtol: f64) -> (f64, String) {
+    let solver = reference_solver_steps(periods, rtol);
+    (
+        solver * REFERENCE_STEP_COST,
+        format!(
+            "on the reference ({} solver steps at rtol {}, {} core steps each)",
+            rounded(solver),
+            number(rtol),
+            REFERENCE_STEP_COST
+        ),
+    )
+}
+
 /// `x` to three significant digits, for an estimate in a message (the host's one number rule,
 /// [`deg_sim::number`]).
 pub fn rounded(x: f64) -> String {
@@ -123,6 +177,34 @@ pub fn check_work(work: &Work) -> Result<(), HostError> {
         rounded(total * 1.0e-7 / 60.0),
         work.change
     )))
+}
+
+/// A generated trace of `rows` rows at `row_cost` core steps each, built from `strides`
+/// strides (0 for waves): refused past [`MAX_TRACE_ROWS`] always, and past the work limit
+/// unless `--force`. `what`: "the waves trace".
+pub fn check_trace(rows: f64, strides: f64, row_cost: f64, what: &str) -> Result<(), HostError> {
+    let change = "shorten --duration or lengthen --sample";
+    // Written so that NaN fails too.
+    if !(rows <= MAX_TRACE_ROWS && strides <= MAX_TRACE_ROWS) {
+        let (count, unit, change) = if rows > MAX_TRACE_ROWS || rows.is_nan() {
+            (rows, "rows", change)
+        } else {
+            (strides, "strides", "shorten --duration or lower --cadence")
+        };
+        return Err(HostError::Usage(format!(
+            "{what} would have {} {unit}, more than the {MAX_TRACE_ROWS:e} a trace may have, \
+             even with --force: {change}",
+            rounded(count)
+        )));
+    }
+    check_work(&Work::run(
+        rows * row_cost + strides,
+        format!(
+            "{what} ({} rows at {row_cost} core steps each)",
+            rounded(rows)
+        ),
+        change,
+    ))
 }
 
 /// A replay of a trace spanning `span_s` at the step `dt_s`: its work, and its resolution
@@ -223,6 +305,45 @@ mod tests {
         assert!(e.contains("use fewer points, or give --force"), "{e}");
         assert!(check_work(&Work::run(f64::INFINITY, "the run", "x")).is_err());
         assert!(check_work(&Work::run(f64::NAN, "the run", "x")).is_err());
+    }
+
+    #[test]
+    fn the_reference_estimate_is_its_measured_steps_and_rtol_order() {
+        // The paper's 201 periods: about 52 000 solver steps at 1e-8, 107 000 at 1e-10.
+        let at_8 = reference_solver_steps(201.0, 1e-8);
+        assert!((at_8 - 52_260.0).abs() < 1e-6, "{at_8}");
+        let at_10 = reference_solver_steps(201.0, 1e-10);
+        assert!((at_10 / 107_000.0 - 1.0).abs() < 0.01, "{at_10}");
+        let (work, how) = reference_work(201.0, 1e-8);
+        assert_eq!(work, 52_260.0 * REFERENCE_STEP_COST);
+        assert!(
+            how.contains("52300 solver steps at rtol 1e-8, 11 core steps each"),
+            "{how}"
+        );
+        // A bad rtol is NaN, and NaN work is refused.
+        assert!(check_work(&Work::run(reference_work(1.0, f64::NAN).0, "r", "x")).is_err());
+    }
+
+    #[test]
+    fn a_trace_is_refused_past_its_rows_or_its_work() {
+        assert!(check_trace(1e6, 0.0, WAVE_ROW_COST, "the waves trace").is_ok());
+        let e = check_trace(8e7, 0.0, WAVE_ROW_COST, "the waves trace").unwrap_err();
+        assert!(
+            e.to_string().contains("8e7 rows at 13 core steps each"),
+            "{e}"
+        );
+        let e = check_trace(2e8, 0.0, HEEL_ROW_COST, "t")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("2e8 rows") && e.contains("even with --force"),
+            "{e}"
+        );
+        let e = check_trace(1e4, 1e9, HEEL_ROW_COST, "t")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("1e9 strides") && e.contains("--cadence"), "{e}");
+        assert!(check_trace(f64::NAN, 0.0, 1.0, "t").is_err());
     }
 
     #[test]

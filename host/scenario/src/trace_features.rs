@@ -23,6 +23,14 @@ pub fn shortest_cycle_s(t: &[f64], y: &[f64]) -> Option<f64> {
         .min_by(f64::total_cmp)
 }
 
+/// How many cycles of λ the samples `(t, λ)` hold: half the swings between turning points,
+/// rounded up (a first swing from a start that is no turning point counts), at least 1: what
+/// the reference solver's work grows with, as a cosine's with its periods.
+pub fn cycles(t: &[f64], y: &[f64]) -> f64 {
+    let swings = turning_points(t, y).len().saturating_sub(1);
+    (swings as f64 / 2.0).ceil().max(1.0)
+}
+
 /// The times of λ's turning points, alternating minima and maxima, each the extreme sample of
 /// its swing; the first and last samples count when a swing leaves or reaches them.
 fn turning_points(t: &[f64], y: &[f64]) -> Vec<f64> {
@@ -93,6 +101,9 @@ mod tests {
         let (t, y) = cosine(2.0, 2001, 20.0);
         let c = shortest_cycle_s(&t, &y).unwrap();
         assert!((c - 2.0).abs() < 0.02, "{c}");
+        // 10 periods: 20 swings from the first minimum to the last.
+        assert_eq!(cycles(&t, &y), 10.0);
+        assert_eq!(cycles(&t[..2], &[3.0, 3.0]), 1.0, "no swing is one cycle");
     }
 
     #[test]

@@ -66,11 +66,10 @@ pub struct PermittivityData {
 
 const TENSILE_COLUMNS: &str = "strain_rate_per_s, time_s (or stretch), nominal_stress_pa";
 
-/// Reads tensile tests from `path`.
+/// Reads tensile tests from `path` (`-`: standard input), lines bounded as a trace's.
 pub fn read_tensile(path: &Path) -> Result<TensileData, HostError> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| HostError::input(path, None, format!("cannot open: {e}")))?;
-    parse_tensile(path, file)
+    let bytes = deg_scenario::input::read_lines(path, "data file")?;
+    parse_tensile(path, bytes.as_slice())
 }
 
 /// Parses tensile tests from `reader`; `path` names the source in errors.
@@ -212,11 +211,11 @@ fn curve_at(curves: &mut Vec<TensileCurve>, rate: f64) -> &mut TensileCurve {
     }
 }
 
-/// Reads permittivity measurements from `path`.
+/// Reads permittivity measurements from `path` (`-`: standard input), lines bounded as a
+/// trace's.
 pub fn read_permittivity(path: &Path) -> Result<PermittivityData, HostError> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| HostError::input(path, None, format!("cannot open: {e}")))?;
-    parse_permittivity(path, file)
+    let bytes = deg_scenario::input::read_lines(path, "data file")?;
+    parse_permittivity(path, bytes.as_slice())
 }
 
 /// Parses permittivity measurements from `reader`; `path` names the source in errors.

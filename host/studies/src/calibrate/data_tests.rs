@@ -95,3 +95,26 @@ fn permittivity_errors() {
     let (line, _) = line_of(p("stretch,eps_r\n0,6\n").unwrap_err());
     assert_eq!(line, Some(2));
 }
+
+#[test]
+fn a_long_line_is_refused_at_its_line() {
+    let mut text = b"# a\nstrain_rate_per_s,time_s,nominal_stress_pa\n0.01,1,1\n".to_vec();
+    text.extend(std::iter::repeat_n(b'9', 70_000));
+    let (line, msg) = line_of(parse_tensile(Path::new("t.csv"), text.as_slice()).unwrap_err());
+    assert_eq!(line, Some(4), "{msg}");
+    assert!(
+        msg.contains("longer than 64 KiB") && msg.len() < 200,
+        "{msg}"
+    );
+    let (line, _) =
+        line_of(parse_permittivity(Path::new("p.csv"), vec![b'1'; 70_000].as_slice()).unwrap_err());
+    assert_eq!(line, Some(1));
+}
+
+#[test]
+fn invalid_utf8_names_the_column() {
+    let text = b"stretch,eps_r\n1,\xff\n";
+    let (line, msg) = line_of(parse_permittivity(Path::new("p.csv"), &text[..]).unwrap_err());
+    assert_eq!(line, Some(2), "{msg}");
+    assert!(msg.contains("column `eps_r`: invalid UTF-8"), "{msg}");
+}

@@ -39,6 +39,14 @@ impl<F: Fn(&[f64]) -> f64> CostFunction for Objective<'_, F> {
     }
 }
 
+/// The most cost evaluations [`minimize`] makes for `parameters` unknowns, as an estimate of
+/// the fit's work before it starts: [`MAX_RUNS`] runs of at most 400·(n+1) iterations, each
+/// about one evaluation, and n + 1 for each starting simplex.
+pub fn max_evaluations(parameters: usize) -> f64 {
+    let n = parameters as f64;
+    MAX_RUNS as f64 * (400.0 * (n + 1.0) + n + 1.0)
+}
+
 /// Minimises `f` from `x0` with initial simplex x0, x0 + step_i e_i. Each run stops when the
 /// standard deviation of the simplex's costs falls below `1e-13 · f(x0)` or after
 /// 400·(n+1) iterations.

@@ -1,6 +1,7 @@
 //! The CSV table under both calibration readers: a header row and data rows, each with its
 //! physical line, and the lookups of columns and numbers in it.
 
+use deg_scenario::csv_lines::read_error;
 use deg_scenario::trace::Lines;
 use deg_sim::error::HostError;
 use std::io::Read;
@@ -13,24 +14,27 @@ pub(super) struct Table {
     pub(super) rows: Vec<(usize, csv::StringRecord)>,
 }
 
-pub(super) fn csv_error(path: &Path, e: &csv::Error, lines: &mut Lines<'_>) -> HostError {
+pub(super) fn csv_error(
+    path: &Path,
+    e: &csv::Error,
+    header: &csv::StringRecord,
+    lines: &mut Lines<'_>,
+) -> HostError {
     let line = e.position().map(|p| lines.of(Some(p)));
     let message = match e.kind() {
         csv::ErrorKind::UnequalLengths {
             expected_len, len, ..
         } => format!("row has {len} fields, the header has {expected_len}"),
-        csv::ErrorKind::Io(io) => format!("cannot read: {io}"),
-        csv::ErrorKind::Utf8 { .. } => "invalid UTF-8".to_string(),
-        _ => e.to_string(),
+        _ => read_error(e, header),
     };
     HostError::input(path, line, message)
 }
 
-pub(super) fn read_table(path: &Path, mut reader: impl Read) -> Result<Table, HostError> {
-    let mut bytes = Vec::new();
-    reader
-        .read_to_end(&mut bytes)
-        .map_err(|e| HostError::input(path, None, format!("cannot read: {e}")))?;
+/// Reads a table from `reader` through the bounded line reader of the traces
+/// ([`deg_scenario::input::read_lines_from`]: a line longer than 64 KiB is refused at its
+/// line, not read whole).
+pub(super) fn read_table(path: &Path, reader: impl Read) -> Result<Table, HostError> {
+    let bytes = deg_scenario::input::read_lines_from(path, reader, "data file")?;
     let mut lines = Lines::new(&bytes, true);
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
@@ -38,13 +42,15 @@ pub(super) fn read_table(path: &Path, mut reader: impl Read) -> Result<Table, Ho
         .trim(csv::Trim::All)
         .flexible(false)
         .from_reader(bytes.as_slice());
-    let mut header: Option<(usize, Vec<String>)> = None;
+    let mut header: Option<(usize, csv::StringRecord)> = None;
     let mut rows = Vec::new();
+    let no_header = csv::StringRecord::new();
     for rec in rdr.records() {
-        let rec = rec.map_err(|e| csv_error(path, &e, &mut lines))?;
+        let names = header.as_ref().map_or(&no_header, |h| &h.1);
+        let rec = rec.map_err(|e| csv_error(path, &e, names, &mut lines))?;
         let line = lines.of(rec.position());
         if header.is_none() {
-            header = Some((line, rec.iter().map(|s| s.to_string()).collect()));
+            header = Some((line, rec));
         } else {
             rows.push((line, rec));
         }
@@ -57,7 +63,7 @@ pub(super) fn read_table(path: &Path, mut reader: impl Read) -> Result<Table, Ho
         ));
     };
     Ok(Table {
-        header,
+        header: header.iter().map(|s| s.to_string()).collect(),
         header_line,
         rows,
     })

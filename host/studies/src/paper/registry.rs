@@ -8,6 +8,7 @@ use super::{evaluate, sample_loops, search_lambda, sign_change, LambdaSpec, Loop
 use super::{Root, RootSpec};
 use crate::lambda_max::LambdaMax;
 use crate::sweep::PointResult;
+use deg_scenario::preflight::reference_work;
 use deg_scenario::settings::Engine;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
@@ -107,6 +108,18 @@ impl Registry {
 
     /// Computes everything registered, on all cores, longest first.
     pub fn compute(&self, progress: &Progress) {
+        self.plan().run(progress, "paper");
+    }
+
+    /// The estimated work of everything registered, in core steps (checked before
+    /// [`Registry::compute`] against the work limit, [`deg_scenario::preflight::check_work`]).
+    pub fn work(&self) -> f64 {
+        self.plan().total_cost()
+    }
+
+    /// Every registered job with its estimated work in core steps: a sign-change search runs
+    /// its case about 14 times, a Λmax search about 11 evaluations, a loop run two windows.
+    fn plan(&self) -> Plan<'_> {
         let mut plan = Plan::new();
         for (case, slot) in &self.runs {
             plan.add(run_cost(case), move || slot.set(evaluate(case)));
@@ -126,33 +139,65 @@ impl Registry {
                 slot.set(sample_loops(spec))
             });
         }
-        plan.run(progress, "paper");
+        plan
     }
 }
 
-/// Measured cost of the reference per period of the paper's drive at rtol 1e-8, ms (≈ 260
-/// BDF steps per period; reference/mod.rs).
-const REFERENCE_MS_PER_CYCLE: f64 = 0.25;
-/// Measured cost of one core step (f64), ms.
-const CORE_MS_PER_STEP: f64 = 1.4e-4;
-
-/// Estimated CPU cost of a case, ms.
+/// Estimated work of a case, in core steps ([`deg_scenario::preflight`]'s measures: the core's
+/// steps, or the reference's solver steps at their cost in core steps).
 fn run_cost(case: &PaperCase) -> f64 {
     let cycles = (case.window_start() + 1.0 / case.frequency_hz) * case.frequency_hz;
     match case.engine {
-        Engine::Reference => {
-            cycles * REFERENCE_MS_PER_CYCLE * if case.rtol < 1e-9 { 2.0 } else { 1.0 }
-        }
-        Engine::Core => cycles * case.steps_per_cycle as f64 * CORE_MS_PER_STEP,
+        Engine::Reference => reference_work(cycles, case.rtol).0,
+        Engine::Core => cycles * case.steps_per_cycle as f64,
     }
 }
 
-/// Estimated CPU cost of one evaluation of a Λmax search (the warm-up and one cycle), ms.
+/// Estimated work of one evaluation of a Λmax search (the warm-up and one cycle), core steps
+/// (the reference at its default rtol, 1e-8).
 fn lambda_eval_cost(spec: &LambdaSpec) -> f64 {
     let warm = spec.warmup_s.unwrap_or(541.0) + 1.0 / spec.frequency_hz;
-    warm * spec.frequency_hz
-        * match spec.engine {
-            Engine::Reference => REFERENCE_MS_PER_CYCLE,
-            Engine::Core => spec.steps_per_cycle as f64 * CORE_MS_PER_STEP,
-        }
+    let periods = warm * spec.frequency_hz;
+    match spec.engine {
+        Engine::Reference => reference_work(periods, 1.0e-8).0,
+        Engine::Core => periods * spec.steps_per_cycle as f64,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::paper::{figures, rows, Options};
+    use deg_scenario::preflight::WORK_LIMIT_STEPS;
+
+    #[test]
+    fn the_paper_s_work_is_estimated_before_any_run() {
+        let opts = Options::default();
+        let mut reg = Registry::default();
+        let _ = rows::register(&mut reg, &opts);
+        let comparison = reg.work();
+        // The comparison alone (no --out): the reference's tables and the core's curves, more
+        // than the paper's one 201 s run on the reference.
+        assert!(comparison > 201.0 * 260.0 * 11.0, "{comparison}");
+        let with_out = Options {
+            out: Some("figures".into()),
+            ..Options::default()
+        };
+        let _ = figures::register(&mut reg, &with_out);
+        let all = reg.work();
+        eprintln!("deg paper: {comparison:e} core steps, {all:e} with --out");
+        assert!(all > comparison, "{all}");
+        // Finer curves cost more, in proportion to the steps per cycle.
+        let mut fine = Registry::default();
+        let finer = Options {
+            steps_per_cycle: 2000,
+            ..Options::default()
+        };
+        let _ = rows::register(&mut fine, &finer);
+        assert!(
+            fine.work() > comparison + WORK_LIMIT_STEPS,
+            "{}",
+            fine.work()
+        );
+    }
 }

@@ -321,7 +321,7 @@ pub fn run_rows(
     for p in &points {
         let case = Case::cosine(&settings_of(p))?;
         case.window()?;
-        steps.push(case.steps()? as f64);
+        steps.push(case.cost()?);
     }
     let (points, steps) = match rows {
         Some(r) => (points[r.clone()].to_vec(), &steps[r]),
