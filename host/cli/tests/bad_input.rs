@@ -1094,7 +1094,7 @@ fn calibration_invalid_utf8() {
     bad_calibration(
         "permittivity",
         b"stretch,eps_r\n1,\xff6\n",
-        &["deg: cal.csv:2: invalid UTF-8"],
+        &["deg: cal.csv:2: column `eps_r`: invalid UTF-8"],
     );
 }
 

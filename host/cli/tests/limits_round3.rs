@@ -138,7 +138,7 @@ fn compare_counts_the_core_and_the_reference() {
     refused(
         &out,
         &[
-            "the comparison (1 core run(s) of 8e6 steps, then the run on the reference",
+            "the comparison (1 core run(s) of 8000000 steps, then the run on the reference",
             "1.15e9 core steps",
         ],
         Some(&dir.path().join("c.json")),
