@@ -14,7 +14,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The most core steps a command does without `--force`: 10⁹, one to two minutes of the core
 /// on one core of the build machine (70–130 ns per step, BENCHMARKS.md). The paper's case
-/// takes 2.01·10⁵ steps; a default `deg paper` about 10⁸.
+/// takes 2.01·10⁵ steps; a default `deg paper` about 1.1·10⁹ (1.6·10⁹ with `--out`), which is
+/// why `deg paper` holds only what its options add to its defaults against this limit.
 pub const WORK_LIMIT_STEPS: f64 = 1.0e9;
 
 /// The most core steps one run may take even with `--force`: 10¹² (a step counter in f64 stays
