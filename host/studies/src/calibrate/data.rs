@@ -15,8 +15,8 @@ use deg_sim::error::HostError;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
+use super::table::{column, find, number, read_table, unique, Table};
 use super::tensile::time_at;
-use deg_scenario::trace::Lines;
 
 /// One constant-strain-rate test.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,128 +64,12 @@ pub struct PermittivityData {
     pub last_line: usize,
 }
 
-/// A parsed CSV table: header names, the header's line, and rows with their lines.
-struct Table {
-    header: Vec<String>,
-    header_line: usize,
-    rows: Vec<(usize, csv::StringRecord)>,
-}
-
-fn csv_error(path: &Path, e: &csv::Error, lines: &mut Lines<'_>) -> HostError {
-    let line = e.position().map(|p| lines.of(Some(p)));
-    let message = match e.kind() {
-        csv::ErrorKind::UnequalLengths {
-            expected_len, len, ..
-        } => format!("row has {len} fields, the header has {expected_len}"),
-        csv::ErrorKind::Io(io) => format!("cannot read: {io}"),
-        csv::ErrorKind::Utf8 { .. } => "invalid UTF-8".to_string(),
-        _ => e.to_string(),
-    };
-    HostError::input(path, line, message)
-}
-
-fn read_table(path: &Path, mut reader: impl Read) -> Result<Table, HostError> {
-    let mut bytes = Vec::new();
-    reader
-        .read_to_end(&mut bytes)
-        .map_err(|e| HostError::input(path, None, format!("cannot read: {e}")))?;
-    let mut lines = Lines::new(&bytes, true);
-    let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .flexible(false)
-        .from_reader(bytes.as_slice());
-    let mut header: Option<(usize, Vec<String>)> = None;
-    let mut rows = Vec::new();
-    for rec in rdr.records() {
-        let rec = rec.map_err(|e| csv_error(path, &e, &mut lines))?;
-        let line = lines.of(rec.position());
-        if header.is_none() {
-            header = Some((line, rec.iter().map(|s| s.to_string()).collect()));
-        } else {
-            rows.push((line, rec));
-        }
-    }
-    let Some((header_line, header)) = header else {
-        return Err(HostError::input(
-            path,
-            Some(1),
-            "empty file: expected a header row naming the columns",
-        ));
-    };
-    Ok(Table {
-        header,
-        header_line,
-        rows,
-    })
-}
-
-fn column(path: &Path, t: &Table, name: &str, expected: &str) -> Result<usize, HostError> {
-    find(t, name).ok_or_else(|| {
-        HostError::input(
-            path,
-            Some(t.header_line),
-            format!(
-                "missing column `{name}` (header has: {}; expected columns: {expected})",
-                t.header.join(", ")
-            ),
-        )
-    })
-}
-
-fn find(t: &Table, name: &str) -> Option<usize> {
-    t.header.iter().position(|h| h == name)
-}
-
-/// A column this reader uses may appear only once (which one would be meant?).
-fn unique(path: &Path, t: &Table, names: &[&str]) -> Result<(), HostError> {
-    for name in names {
-        let n = t.header.iter().filter(|h| h == name).count();
-        if n > 1 {
-            return Err(HostError::input(
-                path,
-                Some(t.header_line),
-                format!("column `{name}` appears {n} times (expected each column once)"),
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// A finite number from field `idx` of a row.
-fn number(
-    path: &Path,
-    line: usize,
-    rec: &csv::StringRecord,
-    idx: usize,
-    name: &str,
-) -> Result<f64, HostError> {
-    let field = rec.get(idx).unwrap_or("");
-    let v: f64 = field.parse().map_err(|_| {
-        HostError::input(
-            path,
-            Some(line),
-            format!("column `{name}`: `{field}` is not a number"),
-        )
-    })?;
-    if !v.is_finite() {
-        return Err(HostError::input(
-            path,
-            Some(line),
-            format!("column `{name}`: {field} is not a finite number"),
-        ));
-    }
-    Ok(v)
-}
-
 const TENSILE_COLUMNS: &str = "strain_rate_per_s, time_s (or stretch), nominal_stress_pa";
 
-/// Reads tensile tests from `path`.
+/// Reads tensile tests from `path` (`-`: standard input), lines bounded as a trace's.
 pub fn read_tensile(path: &Path) -> Result<TensileData, HostError> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| HostError::input(path, None, format!("cannot open: {e}")))?;
-    parse_tensile(path, file)
+    let bytes = deg_scenario::input::read_lines(path, "data file")?;
+    parse_tensile(path, bytes.as_slice())
 }
 
 /// Parses tensile tests from `reader`; `path` names the source in errors.
@@ -203,21 +87,7 @@ pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, Host
     )?;
     let i_rate = column(path, &t, "strain_rate_per_s", TENSILE_COLUMNS)?;
     let i_stress = column(path, &t, "nominal_stress_pa", TENSILE_COLUMNS)?;
-    let (i_x, by_time) = match (find(&t, "time_s"), find(&t, "stretch")) {
-        (Some(i), _) => (i, true),
-        (None, Some(i)) => (i, false),
-        (None, None) => {
-            return Err(HostError::input(
-                path,
-                Some(t.header_line),
-                format!(
-                    "missing column `time_s` or `stretch` (header has: {}; expected columns: \
-                     {TENSILE_COLUMNS})",
-                    t.header.join(", ")
-                ),
-            ))
-        }
-    };
+    let (i_x, by_time) = time_or_stretch(path, &t)?;
     let x_name = if by_time { "time_s" } else { "stretch" };
     let mut curves: Vec<TensileCurve> = Vec::new();
     let mut last_line = t.header_line;
@@ -258,6 +128,24 @@ pub fn parse_tensile(path: &Path, reader: impl Read) -> Result<TensileData, Host
         curves,
         last_line,
     })
+}
+
+/// The column of the sample's abscissa and whether it is `time_s` (else `stretch`): `time_s`
+/// if both are present.
+fn time_or_stretch(path: &Path, t: &Table) -> Result<(usize, bool), HostError> {
+    match (find(t, "time_s"), find(t, "stretch")) {
+        (Some(i), _) => Ok((i, true)),
+        (None, Some(i)) => Ok((i, false)),
+        (None, None) => Err(HostError::input(
+            path,
+            Some(t.header_line),
+            format!(
+                "missing column `time_s` or `stretch` (header has: {}; expected columns: \
+                 {TENSILE_COLUMNS})",
+                t.header.join(", ")
+            ),
+        )),
+    }
 }
 
 /// The time of a tensile sample at `line`: `x` itself (`by_time`) or the time at which the
@@ -323,11 +211,11 @@ fn curve_at(curves: &mut Vec<TensileCurve>, rate: f64) -> &mut TensileCurve {
     }
 }
 
-/// Reads permittivity measurements from `path`.
+/// Reads permittivity measurements from `path` (`-`: standard input), lines bounded as a
+/// trace's.
 pub fn read_permittivity(path: &Path) -> Result<PermittivityData, HostError> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| HostError::input(path, None, format!("cannot open: {e}")))?;
-    parse_permittivity(path, file)
+    let bytes = deg_scenario::input::read_lines(path, "data file")?;
+    parse_permittivity(path, bytes.as_slice())
 }
 
 /// Parses permittivity measurements from `reader`; `path` names the source in errors.
@@ -378,102 +266,5 @@ pub fn parse_permittivity(path: &Path, reader: impl Read) -> Result<Permittivity
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn tensile(text: &str) -> Result<TensileData, HostError> {
-        parse_tensile(Path::new("t.csv"), text.as_bytes())
-    }
-
-    fn line_of(e: HostError) -> (Option<usize>, String) {
-        match e {
-            HostError::Input { line, message, .. } => (line, message),
-            other => panic!("not an input error: {other}"),
-        }
-    }
-
-    #[test]
-    fn groups_by_rate_and_reads_stretch() {
-        let d = tensile(
-            "strain_rate_per_s,time_s,nominal_stress_pa\n0.01,1,10\n0.02,1,20\n0.01,2,11\n",
-        )
-        .unwrap();
-        assert_eq!(d.curves.len(), 2);
-        assert_eq!(d.curves[0].time_s, vec![1.0, 2.0]);
-        assert_eq!(d.curves[0].lines, vec![2, 4]);
-        assert_eq!(d.last_line, 4);
-        let d = tensile("stretch,strain_rate_per_s,nominal_stress_pa\n2.0,0.01,5\n").unwrap();
-        assert!((d.curves[0].time_s[0] - 2.0_f64.ln() / 0.01).abs() < 1e-12);
-    }
-
-    #[test]
-    fn comments_keep_physical_line_numbers() {
-        let e =
-            tensile("# synthetic\n# more\nstrain_rate_per_s,time_s,nominal_stress_pa\n0.01,1,x\n")
-                .unwrap_err();
-        let (line, msg) = line_of(e);
-        assert_eq!(line, Some(4), "{msg}");
-    }
-
-    #[test]
-    fn errors_name_the_line() {
-        let h = "strain_rate_per_s,time_s,nominal_stress_pa\n";
-        let cases = [
-            (format!("{h}0.01,1,10\n0.01,1,11\n"), 3, "does not increase"),
-            (
-                format!("{h}0.01,1,10\n0.01,0.5,11\n"),
-                3,
-                "does not increase",
-            ),
-            (format!("{h}0.01,1,NaN\n"), 2, "finite"),
-            (format!("{h}0.01,1,abc\n"), 2, "not a number"),
-            (format!("{h}0.01,1\n"), 2, "fields"),
-            (format!("{h}-0.01,1,1\n"), 2, "> 0"),
-            (format!("{h}0.01,-1,1\n"), 2, "≥ 0"),
-            (
-                "strain_rate_per_s,time_s\n0.01,1\n".to_string(),
-                1,
-                "nominal_stress_pa",
-            ),
-            (
-                "strain_rate_per_s,nominal_stress_pa\n".to_string(),
-                1,
-                "time_s",
-            ),
-            (h.to_string(), 1, "no data"),
-            (String::new(), 1, "empty"),
-        ];
-        for (text, want, needle) in cases {
-            let (line, msg) = line_of(tensile(&text).unwrap_err());
-            assert_eq!(line, Some(want), "{text:?}: {msg}");
-            assert!(msg.contains(needle), "{text:?}: {msg}");
-        }
-    }
-
-    #[test]
-    fn lines_are_physical_after_comments_blank_lines_and_crlf() {
-        let text = "# a\r\n\r\nstrain_rate_per_s,time_s,nominal_stress_pa\r\n0.01,1,1\r\n# b\r\n\r\n0.01,2,x\r\n";
-        let (line, msg) = line_of(tensile(text).unwrap_err());
-        assert_eq!(line, Some(7), "{msg}");
-        let d = tensile("# a\n\nstrain_rate_per_s,time_s,nominal_stress_pa\n\n0.01,1,1\n").unwrap();
-        assert_eq!(d.curves[0].lines, vec![5]);
-        let (line, _) = line_of(tensile("# a\n\nstrain_rate_per_s,time_s\n").unwrap_err());
-        assert_eq!(line, Some(3), "the header's line");
-    }
-
-    #[test]
-    fn permittivity_errors() {
-        let p = |s: &str| parse_permittivity(Path::new("p.csv"), s.as_bytes());
-        assert_eq!(
-            p("stretch,eps_r\n1,6.2\n2,5.9\n").unwrap().eps_r,
-            vec![6.2, 5.9]
-        );
-        let (line, _) = line_of(p("stretch,eps_r\n1,6.2\n2,inf\n").unwrap_err());
-        assert_eq!(line, Some(3));
-        let (line, msg) = line_of(p("stretch\n1\n").unwrap_err());
-        assert_eq!(line, Some(1));
-        assert!(msg.contains("eps_r"));
-        let (line, _) = line_of(p("stretch,eps_r\n0,6\n").unwrap_err());
-        assert_eq!(line, Some(2));
-    }
-}
+#[path = "data_tests.rs"]
+mod tests;
