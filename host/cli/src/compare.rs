@@ -2,6 +2,7 @@
 
 use super::args::{si_number, ScenarioArgs};
 use super::replay::detect_cycles;
+use super::replay_edges::{spans, Span};
 use super::run::{draw_plots, engine_label};
 use super::{emit, json_text, print_warnings, Format};
 use clap::Args;
@@ -33,7 +34,7 @@ reference value is below 1e-9 of the cycle's |E_in| + |E_out| + |W_mech|, such a
 divided by that floor). Waveforms: max|core − ref| / max|ref| of φC, Q and S1 over the compared \
 interval, at every core step. The case is the scenario's window [--window-start, + 1/f], or for a \
 trace every cycle the core's detector finds after --window-start (errors: the largest over the \
-cycles). `--format json` prints {\"cycle\": {e_in, …, eta}, \"waveform\": {phi_c, charge, \
+cycles; a trace's partial edges are compared apart). `--format json` prints {\"cycle\": {e_in, …, eta}, \"waveform\": {phi_c, charge, \
 stress_1}, \"max_rel_err\": x}.
 
 Examples:
@@ -75,7 +76,8 @@ pub fn execute(a: &CompareArgs) -> Result<(), HostError> {
     check_args(a)?;
     let dt = case.dt_s();
     let progress = Progress::stderr();
-    let windows = compared_windows(&case, steps, &progress)?;
+    let spans = compared_windows(&case, steps, &progress)?;
+    let windows: Vec<StepRange> = spans.iter().map(|s| s.range).collect();
     let (core, reference) = run_both(&case, steps, &windows, &progress)?;
     let windows_s: Vec<(f64, f64)> = windows.iter().map(|w| w.times(dt)).collect();
     let cmp = compare(
@@ -85,8 +87,10 @@ pub fn execute(a: &CompareArgs) -> Result<(), HostError> {
         &core.samples[0],
         &reference.samples[0],
         case.scenario.spec.volume_m3(),
-    )?;
-    if let (Some(target), Some(last)) = (&a.plot, windows.last()) {
+    )?
+    .with_partial(&spans.iter().map(|s| s.partial).collect::<Vec<_>>());
+    let last_whole = spans.iter().rev().find(|s| !s.partial).map(|s| s.range);
+    if let (Some(target), Some(last)) = (&a.plot, last_whole.or(windows.last().copied())) {
         let span = last.times(dt);
         plot_both(target, &case, span, &core.samples[0], &reference.samples[0])?;
     }
@@ -180,18 +184,19 @@ fn check_args(a: &CompareArgs) -> Result<(), HostError> {
     deg_sim::output::check_not_input(a.out.as_deref(), &inputs)
 }
 
-/// The windows compared: the cosine's energy window, or a trace's detected cycles.
-fn compared_windows(
-    case: &Case,
-    steps: u64,
-    progress: &Progress,
-) -> Result<Vec<StepRange>, HostError> {
+/// The windows compared: the cosine's energy window, or a trace's detected cycles with its
+/// unfinished edges as partial windows.
+fn compared_windows(case: &Case, steps: u64, progress: &Progress) -> Result<Vec<Span>, HostError> {
     Ok(match case.drive {
         Drive::Trace(_) => {
             let cycles = detect_cycles(case, steps, progress)?;
-            cycle_windows(&cycles, case.dt_s(), case.window_start_step())
+            let from = case.window_start_step();
+            spans(&cycle_windows(&cycles, case.dt_s(), from), from, steps)
         }
-        Drive::Cosine(_) => vec![case.window()?],
+        Drive::Cosine(_) => vec![Span {
+            range: case.window()?,
+            partial: false,
+        }],
     })
 }
 
@@ -273,21 +278,28 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
         sc.rtol
     );
     let (t0, t1) = (derived(t0), derived(t1));
-    let _ = writeln!(s, "compared   {n} cycle(s) in [{t0}, {t1}] s\n");
+    let partial = cmp.cycles.iter().filter(|c| c.partial).count();
+    let of_which = if partial > 0 {
+        format!(" ({partial} partial, marked *)")
+    } else {
+        String::new()
+    };
+    let _ = writeln!(s, "compared   {n} cycle(s){of_which} in [{t0}, {t1}] s\n");
     let _ = writeln!(
         s,
         "{:<8} {:<6} {:>12} {:>12} {:>10} {:>6}",
         "quantity", "unit", "core", "reference", "rel. error", "cycle"
     );
     let values = |c: &deg_sim::report::CycleMetrics| c.values();
+    let any_whole = cmp.cycles.iter().any(|c| !c.partial);
     for (i, ((symbol, _, unit), err)) in LABELS.iter().zip(cmp.cycle.values()).enumerate() {
-        // The cycle where this quantity's error is largest.
         // The cycle where this quantity's error is largest: core, reference and error of a
-        // row all come from it, and the row names it.
+        // row all come from it, and the row names it (a whole one, as `cmp.cycle` is).
         let worst = cmp
             .cycles
             .iter()
             .enumerate()
+            .filter(|(_, c)| !c.partial || !any_whole)
             .max_by(|a, b| a.1.rel_err.values()[i].total_cmp(&b.1.rel_err.values()[i]));
         let Some((k, w)) = worst else { continue };
         let (c, r) = (values(&w.core)[i], values(&w.reference)[i]);
@@ -296,7 +308,7 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
             "{symbol:<8} {unit:<6} {:>12} {:>12} {err:>10.2e} {:>6}",
             format_metric(i, c),
             format_metric(i, r),
-            k + 1
+            format!("{}{}", k + 1, if w.partial { "*" } else { "" })
         );
     }
     let w = &cmp.waveform;
@@ -313,6 +325,29 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
             "\n(each row: the cycle, numbered from the first compared, where that quantity's error is largest)"
         );
     }
+    partial_lines(&mut s, cmp, any_whole);
     let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
     s
+}
+
+/// The partial edges' largest error each, apart (they are not in the errors above while a
+/// whole cycle is).
+fn partial_lines(s: &mut String, cmp: &Comparison, any_whole: bool) {
+    if !any_whole {
+        return;
+    }
+    for (k, c) in cmp.cycles.iter().enumerate().filter(|(_, c)| c.partial) {
+        let errors = c.rel_err.values();
+        let (i, e) = errors
+            .iter()
+            .enumerate()
+            .fold((0, 0.0f64), |a, (i, &e)| if e > a.1 { (i, e) } else { a });
+        let (t0, t1) = (derived(c.window_s.0), derived(c.window_s.1));
+        let _ = writeln!(
+            s,
+            "partial  {}* [{t0}, {t1}] s: largest error {e:.2e} ({}), not in the errors above",
+            k + 1,
+            LABELS[i].0
+        );
+    }
 }

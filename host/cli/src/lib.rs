@@ -21,6 +21,7 @@ pub mod lambda_max;
 pub mod paper;
 pub mod presets;
 pub mod replay;
+pub mod replay_edges;
 pub mod run;
 pub mod sweep;
 pub mod trace;

@@ -1,6 +1,7 @@
 //! `deg replay TRACE.csv`: drive the model with a recorded stretch; time series and cycles.
 
 use super::args::ScenarioArgs;
+use super::replay_edges;
 use super::run::{draw_plots, engine_label, series_grid, write_series, SeriesArgs};
 use super::{emit, json_text, print_warnings, Format};
 use clap::Args;
@@ -13,7 +14,7 @@ use deg_sim::cycle_row::battery_sags;
 use deg_sim::error::HostError;
 use deg_sim::progress::Progress;
 use deg_sim::record::Sample;
-use deg_sim::report::{cycles_csv, cycles_table, summary_from_samples, CycleRow};
+use deg_sim::report::{cycles_csv, cycles_table, CycleRow};
 use deg_sim::simulation::{self, Grid, Outcome, Request, StepRange};
 use std::path::{Path, PathBuf};
 
@@ -138,7 +139,8 @@ pub fn replay_case(
     }
 }
 
-/// The core's run of the trace: its detector's cycles from --window-start on.
+/// The core's run of the trace: its detector's cycles from --window-start on, and the trace's
+/// unfinished edges as partial rows (a second run, over the edges only, when there are any).
 fn replay_core(
     case: &Case,
     steps: u64,
@@ -158,22 +160,25 @@ fn replay_core(
         cycles: true,
     };
     let outcome = core_run::run(&request, sc.precision, progress)?;
-    let kept: Vec<&CycleSummary<f64>> = outcome
+    let volume = sc.spec.volume_m3();
+    let mut rows: Vec<CycleRow> = outcome
         .cycles
         .iter()
         .filter(|c| (c.start_s / dt).round() as u64 >= from)
+        .map(|c| CycleRow::new(0, c, volume))
         .collect();
-    let volume = sc.spec.volume_m3();
-    let rows: Vec<CycleRow> = kept
-        .iter()
-        .enumerate()
-        .map(|(i, c)| CycleRow::new(i + 1, c, volume))
-        .collect();
-    Ok((outcome, judge_rows(case, rows), None))
+    let windows = cycle_windows(&outcome.cycles, dt, from);
+    let spans = replay_edges::spans(&windows, from, steps);
+    rows.extend(replay_edges::core_edge_rows(case, steps, &spans, progress)?);
+    Ok((
+        outcome,
+        judge_rows(case, replay_edges::numbered(rows)),
+        None,
+    ))
 }
 
-/// The reference's run of the trace over the cycles the core's detector finds, sampled densely
-/// over them.
+/// The reference's run of the trace over the cycles the core's detector finds and the trace's
+/// unfinished edges, sampled densely over them.
 fn replay_reference(
     case: &Case,
     steps: u64,
@@ -183,13 +188,14 @@ fn replay_reference(
     let sc = &case.scenario;
     let dt = case.dt_s();
     let cycles = detect_cycles(case, steps, progress)?;
-    let windows = cycle_windows(&cycles, dt, case.window_start_step());
+    let from = case.window_start_step();
+    let spans = replay_edges::spans(&cycle_windows(&cycles, dt, from), from, steps);
+    let windows: Vec<StepRange> = spans.iter().map(|s| s.range).collect();
     let dense = match (windows.first(), windows.last()) {
-        (Some(f), Some(l)) => Some(Grid {
+        (Some(f), Some(l)) => Some(replay_edges::dense(StepRange {
             start: f.start,
             end: l.end,
-            every: 1,
-        }),
+        })),
         _ => None,
     };
     grids.extend(dense);
@@ -208,14 +214,15 @@ fn replay_reference(
     } else {
         None
     };
-    let rows = reference_rows(
-        &windows,
-        &outcome.windows,
-        dense_samples.as_deref().unwrap_or(&[]),
-        dt,
-        sc.spec.volume_m3(),
-    );
-    Ok((outcome, judge_rows(case, rows), dense_samples))
+    let samples = dense_samples.as_deref().unwrap_or(&[]);
+    let volume = sc.spec.volume_m3();
+    let rows = spans
+        .iter()
+        .zip(&outcome.windows)
+        .map(|(s, e)| replay_edges::row(s.range, *e, samples, dt, volume, s.partial))
+        .collect();
+    let rows = judge_rows(case, replay_edges::numbered(rows));
+    Ok((outcome, rows, dense_samples))
 }
 
 /// The rows judged against the case's drive: the first one partial if the trace began on a
@@ -227,7 +234,7 @@ pub fn judge_rows(case: &Case, rows: Vec<CycleRow>) -> Vec<CycleRow> {
     let at_start = exc.stretch(0.0);
     rows.into_iter()
         .map(|r| {
-            let partial = r.opens_on_a_rise(at_start, hysteresis, dt);
+            let partial = r.partial || r.opens_on_a_rise(at_start, hysteresis, dt);
             let span = (r.start_s, r.start_s + r.duration_s);
             let sags = battery_sags(|t| exc.battery_v(t), span, dt);
             r.judged(partial, sags)
@@ -235,7 +242,7 @@ pub fn judge_rows(case: &Case, rows: Vec<CycleRow>) -> Vec<CycleRow> {
         .collect()
 }
 
-/// Draws the time series and the loops of the last cycle (of the whole series if none).
+/// Draws the time series and the loops of the last whole cycle (of the whole series if none).
 fn plot_replay(
     target: &Path,
     case: &Case,
@@ -244,7 +251,11 @@ fn plot_replay(
     cycle_samples: Option<&[Sample]>,
 ) -> Result<(), HostError> {
     let dt = case.dt_s();
-    let last = rows.last().map(|r| (r.start_s, r.start_s + r.duration_s));
+    let last = rows
+        .iter()
+        .rev()
+        .find(|r| !r.partial)
+        .map(|r| (r.start_s, r.start_s + r.duration_s));
     let source: &[Sample] = cycle_samples.unwrap_or(series);
     let cycle: Vec<Sample> = match last {
         Some((t0, t1)) => source
@@ -288,27 +299,4 @@ fn cycles_report(case: &Case, rows: &[CycleRow], steps: u64) -> String {
         t.push_str(&cycles_table(rows));
     }
     t
-}
-
-/// Cycle rows from the reference's windows, with the extremes from its dense samples.
-fn reference_rows(
-    windows: &[StepRange],
-    energies: &[deg_core::Energies<f64>],
-    dense: &[Sample],
-    dt: f64,
-    volume: f64,
-) -> Vec<CycleRow> {
-    windows
-        .iter()
-        .zip(energies)
-        .enumerate()
-        .map(|(i, (w, e))| {
-            let (t0, t1) = w.times(dt);
-            let inside = dense
-                .iter()
-                .filter(|s| s.t >= t0 - 0.5 * dt && s.t <= t1 + 0.5 * dt);
-            let summary = summary_from_samples(t0, t1, *e, inside);
-            CycleRow::new(i + 1, &summary, volume)
-        })
-        .collect()
 }

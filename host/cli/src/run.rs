@@ -183,15 +183,15 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         grids,
         cycles: true,
     };
-    let outcome = simulation::run(
-        &request,
-        sc.engine,
-        sc.precision,
-        sc.rtol,
-        &Progress::stderr(),
-    )?;
+    let progress = Progress::stderr();
+    let outcome = simulation::run(&request, sc.engine, sc.precision, sc.rtol, &progress)?;
     print_warnings(&case, &outcome);
-    warn_cycles(&outcome.cycles);
+    warn_cycles(&run_cycles(
+        &case,
+        steps,
+        outcome.cycles.clone(),
+        &progress,
+    )?);
     write_series(
         a.out.as_deref(),
         &outcome.samples[0],
@@ -213,6 +213,23 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         )?;
     }
     Ok(())
+}
+
+/// The cycles a run's per-cycle warnings read, on either engine: the core's detector's
+/// (`detected` on the core; the reference has no detector, so its run is followed by the core's
+/// over the same drive, whose cycles the warnings then name).
+pub fn run_cycles(
+    case: &Case,
+    steps: u64,
+    detected: Vec<deg_core::CycleSummary<f64>>,
+    progress: &Progress,
+) -> Result<Vec<deg_core::CycleSummary<f64>>, HostError> {
+    match case.scenario.engine {
+        deg_scenario::settings::Engine::Core => Ok(detected),
+        deg_scenario::settings::Engine::Reference => {
+            super::replay::detect_cycles(case, steps, progress)
+        }
+    }
 }
 
 /// A warning on stderr for every limit the detected cycles crossed (the core's per-cycle

@@ -370,7 +370,7 @@ fn replay_of_the_sample_trace() {
         "60 s at about 1 Hz: {} cycles",
         cycles.len()
     );
-    for c in cycles {
+    for c in cycles.iter().filter(|c| c["partial"] == false) {
         for k in CYCLE_KEYS
             .iter()
             .chain(&["cycle", "start_s", "duration_s", "min_stress_pa"])
@@ -380,7 +380,7 @@ fn replay_of_the_sample_trace() {
         let d = c["duration_s"].as_f64().unwrap();
         assert!(d > 0.9 && d < 1.1, "cycle length {d}");
     }
-    let last = &cycles[cycles.len() - 1];
+    let last = &cycles[cycles.len() - 2];
     assert!(last["eta"].as_f64().unwrap() > 0.3, "a harvesting cycle");
     let rows = std::fs::read_to_string(&out).unwrap().lines().count();
     assert_eq!(rows, 1 + 600, "59.99 s at 1 ms, every 100th step");

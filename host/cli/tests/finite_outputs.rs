@@ -159,10 +159,12 @@ fn a_trace_begun_on_a_rise_has_a_partial_first_cycle_without_eta() {
     assert_eq!(rows[0]["partial"], true);
     assert_eq!(rows[0]["start_s"], 0.0);
     assert!(rows[0]["eta"].is_null());
-    for r in &rows[1..] {
+    let (tail, whole_rows) = rows[1..].split_last().unwrap();
+    for r in whole_rows {
         assert_eq!(r["partial"], false, "{r}");
         assert!(r["delta_u"].as_f64().unwrap().is_finite());
     }
+    assert_eq!(tail["partial"], true, "the trace ends mid-cycle: {tail}");
     // Begun at its minimum: the first cycle is whole (its η is still undefined while the
     // battery ramps up).
     let whole = replay_json(&trace(dir.path(), 0.0));
@@ -171,7 +173,7 @@ fn a_trace_begun_on_a_rise_has_a_partial_first_cycle_without_eta() {
         whole[0]["eta"].is_null(),
         "the battery ramps over the first cycle"
     );
-    let last = whole.last().unwrap();
+    let last = &whole[whole.len() - 2];
     assert!(
         last["eta"].as_f64().is_some(),
         "a steady cycle has η: {last}"

@@ -6,6 +6,7 @@
 //! does no allocation except to store a requested sample or a closed cycle, builds a step's
 //! full output only when a grid samples it, and touches the progress bar once per 16 384 steps.
 
+use crate::balance::Scheme;
 use crate::engine::Precision;
 use crate::error::{HostError, InternalError};
 use crate::progress::Progress;
@@ -34,6 +35,7 @@ pub fn run(
     crate::finite::check_scales(request.spec)?;
     let outcome = run_dispatched(request, precision, progress)?;
     crate::finite::check_outcome(&outcome, request.spec)?;
+    crate::balance::check_outcome(&outcome, request.spec, Scheme::Core(precision))?;
     Ok(outcome)
 }
 

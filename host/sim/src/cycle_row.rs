@@ -10,10 +10,14 @@ use deg_core::{CycleSummary, Energies};
 use serde::Serialize;
 use std::fmt::Write as _;
 
-/// The largest |ΔU| against E_in + W_mech for which η is reported (docs/model.md §6.6: η's
-/// domain): above it the cycle did not return the film to its state and η mixes stored with
-/// converted energy.
-pub const STORED_ENERGY_TOLERANCE: f64 = 0.01;
+/// The largest |ΔU| against E_in + W_mech for which a cycle's η is reported (docs/model.md
+/// §6.6). η is the consumed-energy efficiency ΔE/(E_in + W_mech − ΔU), which is exact for a
+/// cycle that leaves ΔU stored in the film and equals eq. (41) on a closed one; it and eq. (41)
+/// differ by the factor 1 − ΔU/(E_in + W_mech), i.e. by η·|ΔU|/(E_in + W_mech). Past one half,
+/// that reading difference exceeds half of η itself: most of the invested energy is still in
+/// the film, the cycle is a loading or unloading transient rather than a conversion cycle, and
+/// no efficiency describes it.
+pub const STORED_ENERGY_TOLERANCE: f64 = 0.5;
 
 /// The largest variation of the battery voltage over a cycle, against its largest |φo|, for
 /// which η is reported (a sagging or ramping battery changes the invested energy's meaning).
@@ -21,27 +25,32 @@ pub const BATTERY_SAG_TOLERANCE: f64 = 0.01;
 
 /// One detected cycle of a run, for `deg replay`, `deg run --cycles` and `deg compare TRACE`.
 /// Its JSON object, CSV row and table line are the same list of cells ([`CycleRow::cells`]):
-/// `cycle, partial, start_s, duration_s, e_in … w_mech, eta, delta_u, min_stress_pa,
+/// `cycle, partial, start_s, duration_s, e_in … w_mech, eta, delta_u, balance_residual, min_stress_pa,
 /// stretch_min, stretch_max` and the envelope's keys; an η that is not defined is `null` in
 /// JSON, an empty cell in CSV and `—` in the table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleRow {
     /// 1-based cycle number.
     pub cycle: usize,
-    /// A cycle that is not whole: the first one of a trace that starts above its opening
-    /// minimum (docs/replay.md, "Partial cycles").
+    /// A cycle that is not whole: a trace's stretch before its first detected minimum (or a
+    /// first cycle that opens above it) or after its last one (docs/replay.md, "Partial
+    /// cycles").
     pub partial: bool,
     /// Start (the opening minimum of λ), s.
     pub start_s: f64,
     /// Length, s.
     pub duration_s: f64,
-    /// The energies (kJ/m³); `metrics.eta` is ΔE/(E_in + W_mech) as computed, reported only
-    /// where [`CycleRow::eta`] says it is defined.
+    /// The energies (kJ/m³); `metrics.eta` is eq. (41)'s ΔE/(E_in + W_mech), not reported:
+    /// the row's η is [`CycleRow::eta`].
     pub metrics: CycleMetrics,
     /// ΔU = W_mech − E_C − D_v, kJ/m³: the change of the energy stored in the film (elastic,
     /// viscous branches and electrostatic) across the cycle, from the membrane's balance
     /// (docs/model.md §6.6).
     pub delta_u: f64,
+    /// The circuit balance's residual ΔE − (E_C − D_D − D_Rs − D_Ri), kJ/m³ (docs/model.md
+    /// §6.2): rounding only, since a run whose balance does not close fails
+    /// ([`crate::balance`]).
+    pub balance_residual: f64,
     /// The battery voltage varied over the cycle by more than [`BATTERY_SAG_TOLERANCE`].
     pub battery_sags: bool,
     /// Smallest in-plane nominal stress over the cycle, Pa (< 0: wrinkling).
@@ -89,6 +98,7 @@ impl CycleRow {
             duration_s: c.duration_s,
             metrics,
             delta_u: metrics.w_mech - metrics.e_c - metrics.d_viscous,
+            balance_residual: crate::balance::Balance::of(&c.energies).residual * 1e-3 / volume_m3,
             battery_sags: false,
             min_stress_pa: c.min_stress_pa,
             stretch_min: c.stretch_min,
@@ -105,17 +115,22 @@ impl CycleRow {
         self
     }
 
-    /// η = ΔE/(E_in + W_mech) where it is defined (docs/model.md §6.6): a whole cycle, W_mech > 0,
-    /// E_in > 0, |ΔU| ≤ [`STORED_ENERGY_TOLERANCE`]·(E_in + W_mech) and a steady battery.
+    /// η = ΔE/(E_in + W_mech − ΔU), the fraction of the energy the cycle consumed (put out to
+    /// the load or dissipated: E_in + W_mech − ΔU = E_out + D_D + D_Rs + D_Ri + D_v by the
+    /// balance) that it harvested, where it is defined (docs/model.md §6.6): a whole cycle,
+    /// W_mech > 0, E_in > 0, |ΔU| ≤ [`STORED_ENERGY_TOLERANCE`]·(E_in + W_mech) and a steady
+    /// battery. On a closed cycle (ΔU = 0) it is eq. (41).
     pub fn eta(&self) -> Option<f64> {
         let m = &self.metrics;
         let invested = m.e_in + m.w_mech;
+        let consumed = invested - self.delta_u;
         let defined = !self.partial
             && !self.battery_sags
             && m.w_mech > 0.0
             && m.e_in > 0.0
+            && consumed > 0.0
             && self.delta_u.abs() <= STORED_ENERGY_TOLERANCE * invested;
-        defined.then_some(m.eta)
+        defined.then(|| m.delta_e / consumed)
     }
 
     /// Whether this is a trace's partial first cycle: it opens at the trace's start
@@ -143,6 +158,7 @@ impl CycleRow {
         );
         cells.push(("eta", self.eta().map_or(Cell::Undefined, Cell::Number)));
         cells.push(("delta_u", Cell::Number(self.delta_u)));
+        cells.push(("balance_residual", Cell::Number(self.balance_residual)));
         cells.push(("min_stress_pa", Cell::Number(self.min_stress_pa)));
         cells.push(("stretch_min", Cell::Number(self.stretch_min)));
         cells.push(("stretch_max", Cell::Number(self.stretch_max)));
@@ -268,13 +284,17 @@ pub fn cycles_table(rows: &[CycleRow]) -> String {
     for r in rows {
         table_line(&mut s, r);
     }
+    s.push_str(
+        "η = ΔE/(E_in + W_mech − ΔU): eq. (41) with the energy left stored in the film (ΔU) not \
+         counted as spent; eq. (41) itself on a closed cycle (docs/model.md §6.6)\n",
+    );
     if rows.iter().any(|r| r.partial) {
         s.push_str("* partial cycle (docs/replay.md, \"Partial cycles\")\n");
     }
     if rows.iter().any(|r| r.eta().is_none()) {
         s.push_str(
-            "η — : not defined for this cycle (partial, W_mech or E_in <= 0, ΔU not small, or a \
-             varying battery; docs/model.md §6.6)\n",
+            "η — : not defined for this cycle (partial, W_mech or E_in <= 0, |ΔU| above half of \
+             E_in + W_mech, or a varying battery; docs/model.md §6.6)\n",
         );
     }
     s

@@ -46,6 +46,37 @@ pub enum NumbersError {
         /// The parameters that set the run's scales, `--flag value unit`.
         parameters: String,
     },
+    /// A window's or cycle's energies whose circuit balance does not close
+    /// ([`crate::balance`]): a term was lost, so the energies and η would be wrong.
+    #[error(
+        "the energy balance does not close in {place}: ΔE − (E_C − D_D − D_Rs − D_Ri) = {} J \
+         against terms of {} J, a relative residual of {} above {engine}'s tolerance {} \
+         (docs/errors.md, \"Numbers that leave deg\"), so the energies and η are refused rather \
+         than written. A term was lost to rounding or to an unconverged node solve: with these \
+         parameters a sum rounds to one of its terms (a diode saturation current far above the \
+         circuit's currents, so that Is + i rounds to Is and the diode current and E_in come out 0). \
+         The model's parameters: {parameters}",
+        derived(*residual_j),
+        derived(*scale_j),
+        derived(*relative),
+        derived(*tolerance)
+    )]
+    Unbalanced {
+        /// Where: "the energy window 1", "the cycle starting at 3 s".
+        place: String,
+        /// The residual, J.
+        residual_j: f64,
+        /// The size of the balance's terms, J.
+        scale_j: f64,
+        /// |residual| / scale.
+        relative: f64,
+        /// The engine's tolerance on `relative`.
+        tolerance: f64,
+        /// The engine ("the core in f64").
+        engine: &'static str,
+        /// The parameters that set the run's scales, `--flag value unit`.
+        parameters: String,
+    },
     /// Parameters whose combination is out of f64's range before any step.
     #[error(
         "{fields} give {quantity} = {} {unit}, outside [{:e}, {:e}]: each passes its own \

@@ -7,6 +7,7 @@
 //! ([`output`]). No command line, no plotting. Data flows one way: excitation → engine →
 //! samples and energies → tools.
 
+pub mod balance;
 pub mod choice;
 pub mod control_run;
 pub mod core_run;

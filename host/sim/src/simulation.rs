@@ -77,5 +77,6 @@ pub fn run_reference(
         steps: result.steps as u64,
     };
     crate::finite::check_outcome(&outcome, request.spec)?;
+    crate::balance::check_outcome(&outcome, request.spec, crate::balance::Scheme::Reference)?;
     Ok(outcome)
 }

@@ -4,7 +4,6 @@
 use deg_core::{CycleSummary, Energies};
 use deg_sim::cycle_row::{battery_sags, cycles_csv, cycles_table, summary_from_samples, CycleRow};
 
-
 fn summary(e_in: f64, w_mech: f64, e_c: f64, start_s: f64) -> CycleSummary<f64> {
     let energies = Energies {
         e_in,
@@ -22,20 +21,65 @@ fn summary(e_in: f64, w_mech: f64, e_c: f64, start_s: f64) -> CycleSummary<f64> 
 fn eta_only_where_defined() {
     let whole = CycleRow::new(1, &summary(1e-3, 2e-3, 2e-3, 1.0), 1e-3);
     assert!((whole.delta_u).abs() < 1e-12);
-    assert_eq!(whole.eta(), Some(whole.metrics.eta));
+    let closed = whole.eta().expect("a closed cycle has an η");
+    assert!(
+        (closed - whole.metrics.eta).abs() < 1e-12,
+        "a closed cycle's η is eq. (41): {closed} against {}",
+        whole.metrics.eta
+    );
     assert_eq!(whole.judged(true, false).eta(), None, "partial");
     assert_eq!(whole.judged(false, true).eta(), None, "sagging battery");
     let no_work = CycleRow::new(2, &summary(1e-3, -1e-4, -1e-4, 1.0), 1e-3);
     assert_eq!(no_work.eta(), None, "W_mech <= 0");
     let no_input = CycleRow::new(3, &summary(0.0, 2e-3, 2e-3, 1.0), 1e-3);
     assert_eq!(no_input.eta(), None, "E_in <= 0");
+}
+
+#[test]
+fn eta_counts_the_energy_left_stored_as_not_spent() {
+    // E_in 1, W_mech 2, E_C 1 (J): ΔU = W_mech − E_C − D_v = 1 stays in the film, a third of
+    // the invested 3; ΔE = E_out − E_in = 1. Consumed: 3 − 1 = 2, so η = 1/2, where eq. (41)
+    // would give 1/3.
     let storing = CycleRow::new(4, &summary(1e-3, 2e-3, 1e-3, 1.0), 1e-3);
     assert!(
         (storing.delta_u - 1e-3).abs() < 1e-12,
         "{}",
         storing.delta_u
     );
-    assert_eq!(storing.eta(), None, "ΔU not small");
+    let eta = storing
+        .eta()
+        .expect("a third of the input stored: η defined");
+    assert!((eta - 0.5).abs() < 1e-12, "{eta}");
+    // Releasing stored energy (ΔU = −1 of the invested 3): consumed 4, ΔE 1, η = 1/4.
+    let releasing = CycleRow::new(5, &summary(1e-3, 2e-3, 3e-3, 1.0), 1e-3);
+    let eta = releasing.eta().expect("a third released: η defined");
+    assert!((eta - 0.25).abs() < 1e-12, "{eta}");
+    // More than half of the input left in the film (ΔU = 1.8 of 3): a transient, no η.
+    let transient = CycleRow::new(6, &summary(1e-3, 2e-3, 0.2e-3, 1.0), 1e-3);
+    assert_eq!(transient.eta(), None, "ΔU above half of E_in + W_mech");
+    // Exactly at the bound (ΔU = 1.5 of 3): still defined.
+    let at_bound = CycleRow::new(7, &summary(1e-3, 2e-3, 0.5e-3, 1.0), 1e-3);
+    assert!(at_bound.eta().is_some(), "|ΔU| = half of E_in + W_mech");
+}
+
+#[test]
+fn rows_carry_the_balance_residual() {
+    // The test's energies: ΔE = ½ W_mech, E_C as given, no dissipation, so the residual is
+    // ΔE − E_C (kJ/m³ per 1e-3 m³: J × 1).
+    let row = CycleRow::new(1, &summary(1e-3, 2e-3, 1e-3, 1.0), 1e-3);
+    assert!(
+        row.balance_residual.abs() < 1e-15,
+        "{}",
+        row.balance_residual
+    );
+    let off = CycleRow::new(2, &summary(1e-3, 2e-3, 0.25e-3, 1.0), 1e-3);
+    assert!(
+        (off.balance_residual - 0.75e-3).abs() < 1e-15,
+        "{}",
+        off.balance_residual
+    );
+    let json = serde_json::to_value(off).unwrap();
+    assert!(json["balance_residual"].is_number(), "{json}");
 }
 
 #[test]

@@ -6,7 +6,8 @@
 //!   instead, so that 0 against 1e-20 does not read as a 100 % error.
 //! - Over time: for φC, Q and S1, max |core − ref| / max |ref| over the compared interval.
 //!
-//! With several cycles (a trace), each quantity's error is the largest over the cycles.
+//! With several cycles (a trace), each quantity's error is the largest over the whole cycles;
+//! a trace's partial edges are compared and kept, marked, but not in that largest error.
 
 use deg_core::Energies;
 use deg_sim::error::{CompareError, HostError};
@@ -39,6 +40,9 @@ pub struct CycleComparison {
     pub reference: CycleMetrics,
     /// Relative error of each metric.
     pub rel_err: CycleMetrics,
+    /// Not a whole cycle: a trace's stretch before its first detected minimum or after its
+    /// last (set by the caller, which knows the windows; `false` from [`compare`]).
+    pub partial: bool,
 }
 
 /// The result of a comparison; its JSON form is `{"cycle": {…}, "waveform": {…},
@@ -144,25 +148,48 @@ pub fn compare(
             core: CycleMetrics::from_energies(c, volume_m3),
             reference: CycleMetrics::from_energies(r, volume_m3),
             rel_err: energy_errors(c, r),
+            partial: false,
         })
         .collect();
-    let mut worst = [0.0f64; 10];
-    for c in &cycles {
-        for (w, e) in worst.iter_mut().zip(c.rel_err.values()) {
-            *w = w.max(e);
-        }
-    }
     let waveform = waveform_errors(core_samples, reference_samples)?;
-    let max_rel_err = worst
-        .iter()
-        .chain([waveform.phi_c, waveform.charge, waveform.stress_1].iter())
-        .fold(0.0f64, |a, &b| a.max(b));
+    let (cycle, max_rel_err) = summary(&cycles, &waveform);
     Ok(Comparison {
-        cycle: CycleMetrics::from_values(worst),
+        cycle,
         waveform,
         max_rel_err,
         cycles,
     })
+}
+
+/// The largest error of each metric over the whole cycles (over all, if none is whole), and
+/// the largest of those and the waveforms'.
+fn summary(cycles: &[CycleComparison], waveform: &WaveformErrors) -> (CycleMetrics, f64) {
+    let any_whole = cycles.iter().any(|c| !c.partial);
+    let mut worst = [0.0f64; 10];
+    for c in cycles.iter().filter(|c| !c.partial || !any_whole) {
+        for (w, e) in worst.iter_mut().zip(c.rel_err.values()) {
+            *w = w.max(e);
+        }
+    }
+    let max_rel_err = worst
+        .iter()
+        .chain([waveform.phi_c, waveform.charge, waveform.stress_1].iter())
+        .fold(0.0f64, |a, &b| a.max(b));
+    (CycleMetrics::from_values(worst), max_rel_err)
+}
+
+impl Comparison {
+    /// The same comparison with the cycles' `partial` flags (a trace's unfinished edges, in
+    /// cycle order): the summary errors and `max_rel_err` are then the whole cycles' (a
+    /// fragment of a few steps at a trace's start holds energies too small to bound the
+    /// engines' agreement on a cycle); the partial ones stay in `cycles`, marked.
+    pub fn with_partial(mut self, partial: &[bool]) -> Self {
+        for (c, &p) in self.cycles.iter_mut().zip(partial) {
+            c.partial = p;
+        }
+        (self.cycle, self.max_rel_err) = summary(&self.cycles, &self.waveform);
+        self
+    }
 }
 
 #[cfg(test)]
