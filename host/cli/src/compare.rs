@@ -290,8 +290,31 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
         "{:<8} {:<6} {:>12} {:>12} {:>10} {:>6}",
         "quantity", "unit", "core", "reference", "rel. error", "cycle"
     );
-    let values = |c: &deg_sim::report::CycleMetrics| c.values();
     let any_whole = cmp.cycles.iter().any(|c| !c.partial);
+    error_rows(&mut s, cmp, any_whole);
+    let w = &cmp.waveform;
+    let _ = writeln!(
+        s,
+        "\nwaveforms: max|core − ref| / max|ref| over [{t0}, {t1}] s"
+    );
+    for (name, v) in [("φC", w.phi_c), ("Q", w.charge), ("S1", w.stress_1)] {
+        let _ = writeln!(s, "{name:<8} {v:>10.2e}");
+    }
+    if n > 1 {
+        let _ = writeln!(
+            s,
+            "\n(each row: the cycle, numbered from the first compared, where that quantity's error is largest)"
+        );
+    }
+    partial_lines(&mut s, cmp, any_whole);
+    let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
+    s
+}
+
+/// One row per quantity: its largest error over the whole cycles, with the core's and the
+/// reference's values in the cycle it comes from, and that cycle.
+fn error_rows(s: &mut String, cmp: &Comparison, any_whole: bool) {
+    let values = |c: &deg_sim::report::CycleMetrics| c.values();
     for (i, ((symbol, _, unit), err)) in LABELS.iter().zip(cmp.cycle.values()).enumerate() {
         // The cycle where this quantity's error is largest: core, reference and error of a
         // row all come from it, and the row names it (a whole one, as `cmp.cycle` is).
@@ -311,23 +334,6 @@ fn table(case: &Case, cmp: &Comparison, reference_steps: u64) -> String {
             format!("{}{}", k + 1, if w.partial { "*" } else { "" })
         );
     }
-    let w = &cmp.waveform;
-    let _ = writeln!(
-        s,
-        "\nwaveforms: max|core − ref| / max|ref| over [{t0}, {t1}] s"
-    );
-    for (name, v) in [("φC", w.phi_c), ("Q", w.charge), ("S1", w.stress_1)] {
-        let _ = writeln!(s, "{name:<8} {v:>10.2e}");
-    }
-    if n > 1 {
-        let _ = writeln!(
-            s,
-            "\n(each row: the cycle, numbered from the first compared, where that quantity's error is largest)"
-        );
-    }
-    partial_lines(&mut s, cmp, any_whole);
-    let _ = writeln!(s, "\nmax relative error: {:.3e}", cmp.max_rel_err);
-    s
 }
 
 /// The partial edges' largest error each, apart (they are not in the errors above while a

@@ -32,8 +32,14 @@ fn sampled_cosine_replays_to_the_cosine_metrics() {
         .find(|c| (c["start_s"].as_f64().unwrap() - 10.0).abs() < 1e-9)
         .expect("a cycle starting at 10 s");
     let cosine = deg(&["cycle", "--window-start", "10", "--format", "json", "-q"]);
+    // A cycle row's η is on the energy the cycle consumed, ΔE/(E_in + W_mech − ΔU) with
+    // ΔU = W_mech − E_C − D_v (docs/model.md §6.6); `deg cycle`'s window keeps eq. (41). At
+    // 10 s the film still stores 1.5 % of the input per cycle, so the two differ by that.
+    let c = |k: &str| cosine[k].as_f64().unwrap();
+    let consumed_eta = c("delta_e") / (c("e_in") + c("e_c") + c("d_viscous"));
     for k in deg_sim::report::KEYS {
-        let (a, b) = (cycle[k].as_f64().unwrap(), cosine[k].as_f64().unwrap());
+        let b = if k == "eta" { consumed_eta } else { c(k) };
+        let a = cycle[k].as_f64().unwrap();
         let rel = (a - b).abs() / b.abs();
         println!("{k}: trace {a:.9e} cosine {b:.9e} rel {rel:.2e}");
         assert!(rel < 1e-4, "{k}: {a} vs {b} ({rel:e})");
