@@ -13,7 +13,7 @@ use deg_sim::report::{summary_from_samples, CycleRow};
 use deg_sim::simulation::{Grid, Request, StepRange};
 
 /// The most samples an edge keeps for its extremes (a longer edge is sampled every k-th step).
-const EDGE_SAMPLES: u64 = 100_000;
+pub const EDGE_SAMPLES: u64 = 100_000;
 
 /// A window a trace's rows cover and whether it is a partial edge.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

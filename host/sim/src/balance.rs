@@ -2,7 +2,7 @@
 //! energy window and cycle a run returns satisfies the circuit's energy balance
 //! (docs/model.md §6.2),
 //!
-//! r = ΔE − (E_C − D_D − D_Rs − D_Ri) = (E_out + D_D + D_Rs + D_Ri) − (E_in + E_C)  [J],
+//! r = ΔE − (E_C − D_D − D_Rs − D_Ri) = (E_out + D_D + D_Rs + D_Ri) − (E_in + E_C), in J,
 //!
 //! to within [`tolerance`] of the size of its terms, or the run fails naming the window, the
 //! residual and the parameters. Together with the membrane's balance W_mech = E_C + D_v + ΔU
