@@ -7,6 +7,7 @@
 //! loop does no allocation except to store a requested sample or a closed cycle, builds a step's
 //! full output only when a grid samples it, and touches the progress bar once per 16 384 steps.
 
+use crate::balance::Scheme;
 pub use crate::core_tally::sample;
 use crate::core_tally::Tally;
 use crate::engine::Precision;
@@ -31,6 +32,7 @@ pub fn run(
     crate::finite::check_scales(request.spec)?;
     let outcome = run_dispatched(request, precision, progress)?;
     crate::finite::check_outcome(&outcome, request.spec)?;
+    crate::balance::check_outcome(&outcome, request.spec, Scheme::Core(precision))?;
     Ok(outcome)
 }
 
