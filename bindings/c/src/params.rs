@@ -84,63 +84,67 @@ fn bad_code(field: ParamField, value: u32, expected: &'static str) -> ParamError
     ParamError::new(field, None, value as f64, expected)
 }
 
-/// The core's parameters and initial state for `N` branches (`p.branch_count` must be `N`);
-/// the enumeration codes checked here, every number by the core's constructor. Values are
-/// rounded with `Real::from_f64`, as the core's own presets are, so that
-/// `deg_params_default` gives the same bits as `Params::<f32, _>::paper_ve()`.
-pub(crate) fn to_core<T: Real, const N: usize>(
-    p: &DegParams,
-) -> Result<(Params<T, N>, InitialState<T, N>), ParamError> {
+/// The core's permittivity law from its C code and constants.
+fn permittivity_from_c<T: Real>(p: &DegParams) -> Result<Permittivity<T>, ParamError> {
     let t = T::from_f64;
-    let permittivity = match p.permittivity {
-        DEG_PERMITTIVITY_CONSTANT => Permittivity::Constant {
+    match p.permittivity {
+        DEG_PERMITTIVITY_CONSTANT => Ok(Permittivity::Constant {
             relative: t(p.relative_permittivity),
-        },
-        DEG_PERMITTIVITY_ELECTROSTRICTIVE => Permittivity::Electrostrictive {
+        }),
+        DEG_PERMITTIVITY_ELECTROSTRICTIVE => Ok(Permittivity::Electrostrictive {
             a: t(p.permittivity_a),
             alpha: p.permittivity_alpha.map(t),
-        },
-        v => {
-            return Err(bad_code(
-                ParamField::PermittivityLaw,
-                v,
-                "0 (constant) or 1 (electrostrictive)",
-            ))
-        }
-    };
-    let loading = match p.loading {
-        DEG_LOADING_EQUIBIAXIAL => Loading::Equibiaxial,
-        DEG_LOADING_UNIAXIAL => Loading::Uniaxial,
-        v => {
-            return Err(bad_code(
-                ParamField::Loading,
-                v,
-                "0 (equibiaxial) or 1 (uniaxial)",
-            ))
-        }
-    };
-    let law = match p.diode_law {
-        DEG_DIODE_SHOCKLEY => DiodeLaw::Shockley,
-        DEG_DIODE_NO_REVERSE => DiodeLaw::NoReverse,
-        v => {
-            return Err(bad_code(
-                ParamField::DiodeLaw,
-                v,
-                "0 (shockley) or 1 (no-reverse)",
-            ))
-        }
-    };
-    let stress_form = match p.stress_form {
-        DEG_STRESS_SUBSTITUTED => StressForm::Substituted,
-        DEG_STRESS_CONSISTENT => StressForm::Consistent,
-        v => {
-            return Err(bad_code(
-                ParamField::StressForm,
-                v,
-                "0 (substituted) or 1 (consistent)",
-            ))
-        }
-    };
+        }),
+        v => Err(bad_code(
+            ParamField::PermittivityLaw,
+            v,
+            "0 (constant) or 1 (electrostrictive)",
+        )),
+    }
+}
+
+/// The core's loading from its C code.
+fn loading_from_c(code: DegLoading) -> Result<Loading, ParamError> {
+    match code {
+        DEG_LOADING_EQUIBIAXIAL => Ok(Loading::Equibiaxial),
+        DEG_LOADING_UNIAXIAL => Ok(Loading::Uniaxial),
+        v => Err(bad_code(
+            ParamField::Loading,
+            v,
+            "0 (equibiaxial) or 1 (uniaxial)",
+        )),
+    }
+}
+
+/// The core's diode law from its C code.
+fn diode_law_from_c(code: DegDiodeLaw) -> Result<DiodeLaw, ParamError> {
+    match code {
+        DEG_DIODE_SHOCKLEY => Ok(DiodeLaw::Shockley),
+        DEG_DIODE_NO_REVERSE => Ok(DiodeLaw::NoReverse),
+        v => Err(bad_code(
+            ParamField::DiodeLaw,
+            v,
+            "0 (shockley) or 1 (no-reverse)",
+        )),
+    }
+}
+
+/// The core's stress form from its C code.
+fn stress_form_from_c(code: DegStressForm) -> Result<StressForm, ParamError> {
+    match code {
+        DEG_STRESS_SUBSTITUTED => Ok(StressForm::Substituted),
+        DEG_STRESS_CONSISTENT => Ok(StressForm::Consistent),
+        v => Err(bad_code(
+            ParamField::StressForm,
+            v,
+            "0 (substituted) or 1 (consistent)",
+        )),
+    }
+}
+
+/// The first `N` viscous branches of the C arrays.
+fn branches_from_c<T: Real, const N: usize>(p: &DegParams) -> [Branch<T>; N] {
+    let t = T::from_f64;
     let mut branches = [Branch {
         beta: T::ZERO,
         gamma_dot_per_pa_s: T::ZERO,
@@ -153,6 +157,57 @@ pub(crate) fn to_core<T: Real, const N: usize>(
         b.beta = t(*beta);
         b.gamma_dot_per_pa_s = t(*gamma);
     }
+    branches
+}
+
+/// The core's circuit from the C resistances and diode constants.
+fn circuit_from_c<T: Real>(p: &DegParams, law: DiodeLaw) -> Circuit<T> {
+    let t = T::from_f64;
+    Circuit {
+        rs_ohm: t(p.rs_ohm),
+        ri_ohm: t(p.ri_ohm),
+        rext_ohm: t(p.rext_ohm),
+        diode: Diode {
+            saturation_current_a: t(p.diode_saturation_current_a),
+            ideality: t(p.diode_ideality),
+            thermal_voltage_v: t(p.diode_thermal_voltage_v),
+            law,
+        },
+    }
+}
+
+/// The core's options from the C limits.
+fn options_from_c<T: Real>(p: &DegParams, stress_form: StressForm) -> Options<T> {
+    let t = T::from_f64;
+    // A limit the C struct does not carry (yet) takes the core's default, so that a row
+    // added to the registry does not need this ABI to change at the same time.
+    #[allow(clippy::needless_update)]
+    Options {
+        stress_form,
+        field_threshold_v_per_m: t(p.field_threshold_v_per_m),
+        cycle_hysteresis: t(p.cycle_hysteresis),
+        stretch_min: t(p.stretch_min),
+        stretch_max: t(p.stretch_max),
+        battery_max_v: t(p.battery_max_v),
+        dt_max_s: t(p.dt_max_s),
+        // The limits this struct does not carry (the wrinkle stress, the failure limits,
+        // the leakage law) take the core's defaults.
+        ..Options::default()
+    }
+}
+
+/// The core's parameters and initial state for `N` branches (`p.branch_count` must be `N`);
+/// the enumeration codes checked here, every number by the core's constructor. Values are
+/// rounded with `Real::from_f64`, as the core's own presets are, so that
+/// `deg_params_default` gives the same bits as `Params::<f32, _>::paper_ve()`.
+pub(crate) fn to_core<T: Real, const N: usize>(
+    p: &DegParams,
+) -> Result<(Params<T, N>, InitialState<T, N>), ParamError> {
+    let t = T::from_f64;
+    let permittivity = permittivity_from_c(p)?;
+    let loading = loading_from_c(p.loading)?;
+    let law = diode_law_from_c(p.diode_law)?;
+    let stress_form = stress_form_from_c(p.stress_form)?;
     let params = Params {
         geometry: Geometry {
             side_m: t(p.side_m),
@@ -160,36 +215,12 @@ pub(crate) fn to_core<T: Real, const N: usize>(
         },
         material: Material {
             shear_modulus_pa: t(p.shear_modulus_pa),
-            branches,
+            branches: branches_from_c(p),
         },
         permittivity,
         loading,
-        circuit: Circuit {
-            rs_ohm: t(p.rs_ohm),
-            ri_ohm: t(p.ri_ohm),
-            rext_ohm: t(p.rext_ohm),
-            diode: Diode {
-                saturation_current_a: t(p.diode_saturation_current_a),
-                ideality: t(p.diode_ideality),
-                thermal_voltage_v: t(p.diode_thermal_voltage_v),
-                law,
-            },
-        },
-        // A limit the C struct does not carry (yet) takes the core's default, so that a row
-        // added to the registry does not need this ABI to change at the same time.
-        #[allow(clippy::needless_update)]
-        options: Options {
-            stress_form,
-            field_threshold_v_per_m: t(p.field_threshold_v_per_m),
-            cycle_hysteresis: t(p.cycle_hysteresis),
-            stretch_min: t(p.stretch_min),
-            stretch_max: t(p.stretch_max),
-            battery_max_v: t(p.battery_max_v),
-            dt_max_s: t(p.dt_max_s),
-            // The limits this struct does not carry (the wrinkle stress, the failure limits,
-            // the leakage law) take the core's defaults.
-            ..Options::default()
-        },
+        circuit: circuit_from_c(p, law),
+        options: options_from_c(p, stress_form),
     };
     Ok((params, InitialState::relaxed(t(p.initial_stretch))))
 }
