@@ -95,25 +95,9 @@ fn variable(w: &mut impl Write, vr: usize, v: Variable) -> fmt::Result {
     w.write_str("\n    </ScalarVariable>\n")
 }
 
-/// Writes modelDescription.xml with `guid` in it.
-pub fn write_description(w: &mut impl Write, guid: &str) -> fmt::Result {
-    w.write_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n")?;
-    writeln!(
-        w,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"deg\" guid=\"{guid}\" \
-         description=\"A soft dielectric elastomer generator in its harvesting circuit (deg-core, f64, fixed internal step)\" \
-         generationTool=\"deg-fmi {}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
-        env!("CARGO_PKG_VERSION")
-    )?;
-    writeln!(
-        w,
-        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" \
-         canInterpolateInputs=\"false\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" \
-         providesDirectionalDerivative=\"false\"/>"
-    )?;
-    w.write_str("  <UnitDefinitions>\n")?;
-    for_each_unit(|u| writeln!(w, "    <Unit name=\"{u}\"/>"))?;
-    w.write_str("  </UnitDefinitions>\n  <TypeDefinitions>\n")?;
+/// Writes `<TypeDefinitions>`: one enumeration type per enumerated variable.
+fn write_type_definitions(w: &mut impl Write) -> fmt::Result {
+    w.write_str("  <TypeDefinitions>\n")?;
     for v in variables::all() {
         let Kind::Enumeration(names) = v.kind else {
             continue;
@@ -132,7 +116,45 @@ pub fn write_description(w: &mut impl Write, guid: &str) -> fmt::Result {
         }
         w.write_str("      </Enumeration>\n    </SimpleType>\n")?;
     }
-    w.write_str("  </TypeDefinitions>\n  <LogCategories>\n")?;
+    w.write_str("  </TypeDefinitions>\n")
+}
+
+/// Writes `<ModelStructure>`: every output, both as an output and as an initial unknown.
+fn write_model_structure(w: &mut impl Write) -> fmt::Result {
+    w.write_str("  <ModelStructure>\n")?;
+    for section in ["Outputs", "InitialUnknowns"] {
+        writeln!(w, "    <{section}>")?;
+        for (i, v) in variables::all().enumerate() {
+            if matches!(v.role, Role::Output(_)) {
+                writeln!(w, "      <Unknown index=\"{}\"/>", i + 1)?;
+            }
+        }
+        writeln!(w, "    </{section}>")?;
+    }
+    w.write_str("  </ModelStructure>\n")
+}
+
+/// Writes modelDescription.xml with `guid` in it.
+pub fn write_description(w: &mut impl Write, guid: &str) -> fmt::Result {
+    w.write_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n")?;
+    writeln!(
+        w,
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"deg\" guid=\"{guid}\" \
+         description=\"A soft dielectric elastomer generator in its harvesting circuit (deg-core, f64, fixed internal step)\" \
+         generationTool=\"deg-fmi {}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        env!("CARGO_PKG_VERSION")
+    )?;
+    writeln!(
+        w,
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" \
+         canInterpolateInputs=\"false\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" \
+         providesDirectionalDerivative=\"false\"/>"
+    )?;
+    w.write_str("  <UnitDefinitions>\n")?;
+    for_each_unit(|u| writeln!(w, "    <Unit name=\"{u}\"/>"))?;
+    w.write_str("  </UnitDefinitions>\n")?;
+    write_type_definitions(w)?;
+    w.write_str("  <LogCategories>\n")?;
     for (name, description) in CATEGORIES {
         writeln!(
             w,
@@ -145,17 +167,9 @@ pub fn write_description(w: &mut impl Write, guid: &str) -> fmt::Result {
     for (vr, v) in variables::all().enumerate() {
         variable(w, vr, v)?;
     }
-    w.write_str("  </ModelVariables>\n  <ModelStructure>\n")?;
-    for section in ["Outputs", "InitialUnknowns"] {
-        writeln!(w, "    <{section}>")?;
-        for (i, v) in variables::all().enumerate() {
-            if matches!(v.role, Role::Output(_)) {
-                writeln!(w, "      <Unknown index=\"{}\"/>", i + 1)?;
-            }
-        }
-        writeln!(w, "    </{section}>")?;
-    }
-    w.write_str("  </ModelStructure>\n</fmiModelDescription>\n")
+    w.write_str("  </ModelVariables>\n")?;
+    write_model_structure(w)?;
+    w.write_str("</fmiModelDescription>\n")
 }
 
 /// FNV-1a of everything written.
