@@ -11,8 +11,8 @@
 //! Hostile (NaN, ±∞, negative stretch, dt ≤ 0 or huge, NaN battery): no panic, the documented
 //! flag set, outputs finite, and for dt ≤ 0 or NaN the state unchanged.
 use deg_core::{
-    Branch, Circuit, Diode, DiodeLaw, Flags, Generator, Geometry, InitialState, Loading, Material,
-    Options, Params, Permittivity, Real, StepInput,
+    Branch, Circuit, Diode, DiodeLaw, Energies, Flags, Generator, Geometry, InitialState, Loading,
+    Material, Options, Params, Permittivity, Real, StepInput, StepOutput,
 };
 use proptest::prelude::*;
 
@@ -120,79 +120,83 @@ fn params<T: Real>(c: &Case) -> Params<T, 1> {
     }
 }
 
-fn valid_run<T: Real>(c: &Case, balance_tol: f64, smooth: bool) -> Result<(), TestCaseError> {
-    let mut g: Generator<T, 1> = Generator::new(
-        params::<T>(c),
-        InitialState::relaxed(T::from_f64(c.lambda0)),
-    )
-    .unwrap();
-    let mut stretch = c.lambda0;
-    let (mut c_max, mut v_max): (f64, f64) = (0.0, 0.0);
+/// The stretch (written to `stretch`), battery voltage (V) and dt (s) of step `k`: when
+/// `smooth`, a sinusoidal stretch, a ramped battery and a fixed dt taken from the first step's
+/// draws; otherwise the case's random jumps, the stretch kept inside [1, 6].
+fn drive(c: &Case, k: usize, smooth: bool, stretch: &mut f64) -> (f64, f64) {
     let (amplitude, final_battery, fixed_dt) = c.steps[0];
+    let (d, jumpy_battery, jumpy_dt) = c.steps[k];
     let n = c.steps.len() as f64;
-    for (k, &(d, jumpy_battery, jumpy_dt)) in c.steps.iter().enumerate() {
-        let (battery, dt) = if smooth {
-            // At least 50 steps per period and per ramp; λ0 ± 0.5 stays inside [1, 6].
-            let phase = std::f64::consts::TAU * (k + 1) as f64 / n.max(50.0);
-            let mean = c.lambda0.clamp(1.6, 5.4);
-            stretch = mean + 10.0 * amplitude * phase.sin();
-            let ramp = (k + 1) as f64 / (0.3 * n).max(50.0);
-            (final_battery * ramp.min(1.0), fixed_dt)
-        } else {
-            stretch = (stretch + d).clamp(1.0, 6.0);
-            (jumpy_battery, jumpy_dt)
-        };
-        let out = g.step(StepInput {
-            stretch: T::from_f64(stretch),
-            battery_v: T::from_f64(battery),
-            dt_s: T::from_f64(dt),
-        });
-        c_max = c_max.max(out.capacitance_f.to_f64());
-        v_max = v_max.max(battery);
-        let all = [
-            out.phi_c_v,
-            out.node_v,
-            out.phi_d_v,
-            out.charge_c,
-            out.capacitance_f,
-            out.i_diode_a,
-            out.i_rs_a,
-            out.i_load_a,
-            out.i_ri_a,
-            out.stress_1_pa,
-            out.stress_2_pa,
-            out.field_v_per_m,
-            out.diode_residual,
-        ];
-        prop_assert!(
-            all.iter().all(|v| v.is_finite()),
-            "non-finite output {out:?}"
-        );
-        prop_assert!(out.viscous_stretch[0] > T::ZERO);
-        prop_assert!(!out.flags.contains(Flags::INPUT_INVALID));
-        let q = out.charge_c.to_f64().abs();
-        let slack = if smooth { 1.01 } else { 1.8 };
-        // The as-published law passes Is at zero bias, so it charges the film to where
-        // Is e^(−v/(n vT)) = v/Rext even with no battery: v < n vT (1 + ln(1 + Is Rext/(n vT))).
-        let nvt = c.n * c.vt;
-        let offset = if c.no_reverse {
-            nvt * (1.0 + (1.0 + c.is * c.rext / nvt).ln())
-        } else {
-            0.0
-        };
-        let bound = slack * c_max * (v_max + offset);
-        prop_assert!(
-            q <= bound + 1e-15,
-            "Q = {q:e} > {bound:e} ({slack} C_max (V + {offset:.3} V))"
-        );
-        let v_bound = (v_max + offset).max(out.phi_c_v.to_f64().abs());
-        prop_assert!(
-            out.node_v.to_f64().abs() <= 1.01 * v_bound + 1e-6,
-            "v_N = {:?}",
-            out.node_v
-        );
+    if smooth {
+        // At least 50 steps per period and per ramp; λ0 ± 0.5 stays inside [1, 6].
+        let phase = std::f64::consts::TAU * (k + 1) as f64 / n.max(50.0);
+        let mean = c.lambda0.clamp(1.6, 5.4);
+        *stretch = mean + 10.0 * amplitude * phase.sin();
+        let ramp = (k + 1) as f64 / (0.3 * n).max(50.0);
+        (final_battery * ramp.min(1.0), fixed_dt)
+    } else {
+        *stretch = (*stretch + d).clamp(1.0, 6.0);
+        (jumpy_battery, jumpy_dt)
     }
-    let e = g.window();
+}
+
+/// One step's output: finite, λv > 0, the input accepted, the charge within what the battery
+/// can have put there (`c_max` in F, `v_max` in V, the largest so far) and the node voltage
+/// within the battery and membrane voltages.
+fn check_step<T: Real>(
+    c: &Case,
+    out: &StepOutput<T, 1>,
+    c_max: f64,
+    v_max: f64,
+    smooth: bool,
+) -> Result<(), TestCaseError> {
+    let all = [
+        out.phi_c_v,
+        out.node_v,
+        out.phi_d_v,
+        out.charge_c,
+        out.capacitance_f,
+        out.i_diode_a,
+        out.i_rs_a,
+        out.i_load_a,
+        out.i_ri_a,
+        out.stress_1_pa,
+        out.stress_2_pa,
+        out.field_v_per_m,
+        out.diode_residual,
+    ];
+    prop_assert!(
+        all.iter().all(|v| v.is_finite()),
+        "non-finite output {out:?}"
+    );
+    prop_assert!(out.viscous_stretch[0] > T::ZERO);
+    prop_assert!(!out.flags.contains(Flags::INPUT_INVALID));
+    let q = out.charge_c.to_f64().abs();
+    let slack = if smooth { 1.01 } else { 1.8 };
+    // The as-published law passes Is at zero bias, so it charges the film to where
+    // Is e^(−v/(n vT)) = v/Rext even with no battery: v < n vT (1 + ln(1 + Is Rext/(n vT))).
+    let nvt = c.n * c.vt;
+    let offset = if c.no_reverse {
+        nvt * (1.0 + (1.0 + c.is * c.rext / nvt).ln())
+    } else {
+        0.0
+    };
+    let bound = slack * c_max * (v_max + offset);
+    prop_assert!(
+        q <= bound + 1e-15,
+        "Q = {q:e} > {bound:e} ({slack} C_max (V + {offset:.3} V))"
+    );
+    let v_bound = (v_max + offset).max(out.phi_c_v.to_f64().abs());
+    prop_assert!(
+        out.node_v.to_f64().abs() <= 1.01 * v_bound + 1e-6,
+        "v_N = {:?}",
+        out.node_v
+    );
+    Ok(())
+}
+
+/// The discrete circuit balance of window `e` closes to `balance_tol` of its gross flows.
+fn check_balance<T: Real>(e: Energies<T>, balance_tol: f64) -> Result<(), TestCaseError> {
     let gross = (e.e_in.abs()
         + e.e_out.abs()
         + e.e_c.abs()
@@ -206,6 +210,28 @@ fn valid_run<T: Real>(c: &Case, balance_tol: f64, smooth: bool) -> Result<(), Te
         e.circuit_imbalance().to_f64()
     );
     Ok(())
+}
+
+fn valid_run<T: Real>(c: &Case, balance_tol: f64, smooth: bool) -> Result<(), TestCaseError> {
+    let mut g: Generator<T, 1> = Generator::new(
+        params::<T>(c),
+        InitialState::relaxed(T::from_f64(c.lambda0)),
+    )
+    .unwrap();
+    let mut stretch = c.lambda0;
+    let (mut c_max, mut v_max): (f64, f64) = (0.0, 0.0);
+    for k in 0..c.steps.len() {
+        let (battery, dt) = drive(c, k, smooth, &mut stretch);
+        let out = g.step(StepInput {
+            stretch: T::from_f64(stretch),
+            battery_v: T::from_f64(battery),
+            dt_s: T::from_f64(dt),
+        });
+        c_max = c_max.max(out.capacitance_f.to_f64());
+        v_max = v_max.max(battery);
+        check_step(c, out, c_max, v_max, smooth)?;
+    }
+    check_balance(g.window(), balance_tol)
 }
 
 proptest! {
