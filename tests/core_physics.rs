@@ -53,6 +53,72 @@ fn close(a: f64, b: f64, what: &str) {
     );
 }
 
+/// m·S_eq = dU_eq/dλ, m·S_branch = ∂U_b/∂λ and force = −∂U_b/∂λv at λ = `l`, λv = `lv`, for
+/// the moduli μ = `mu` and βμ = `beta_mu` (Pa).
+fn check_mechanical_stresses(loading: Loading, mu: f64, beta_mu: f64, l: f64, lv: f64) {
+    let m: f64 = loading.loaded_directions();
+    let k = loading.kinematics(l);
+    let u_eq = |x: f64| equilibrium_energy(mu, &loading.kinematics(x));
+    close(
+        m * loading.equilibrium_stress(mu, &k),
+        derivative(u_eq, l),
+        "S_eq",
+    );
+    let u_b = |x: f64, v: f64| loading.branch_energy(beta_mu, &loading.kinematics(x), v);
+    close(
+        m * loading.branch_stress(beta_mu, &k, lv),
+        derivative(|x| u_b(x, lv), l),
+        "S_branch",
+    );
+    close(
+        loading.viscous_force(beta_mu, &k, lv),
+        -derivative(|v| u_b(l, v), lv),
+        "viscous force",
+    );
+}
+
+/// The electrical stress along the loading path at λ = `l` equals −(1/m) ∂/∂λ of the co-energy
+/// ½ ε φ² shape/H0² at fixed φ = `phi` (V), 1/H0² = `inv_h0_sq` (1/m²): for a constant ε and
+/// for the electrostrictive `ve` with the consistent term.
+fn check_electric_stresses(
+    loading: Loading,
+    ve: &Permittivity<f64>,
+    phi: f64,
+    inv_h0_sq: f64,
+    l: f64,
+) {
+    let m: f64 = loading.loaded_directions();
+    let k = loading.kinematics(l);
+    // Electrical: co-energy per reference volume ½ ε φ² shape / H0².
+    let eps = 6.4 * VACUUM_PERMITTIVITY;
+    let co = |x: f64, e: f64| 0.5 * e * phi * phi * inv_h0_sq * loading.kinematics(x).shape;
+    let s_el = loading.electric_stress(eps, phi, inv_h0_sq, &k);
+    let s2 = loading.second_stress(s_el, eps, phi, inv_h0_sq, &k);
+    let path = match loading {
+        Loading::Equibiaxial => m * s_el,
+        // λ2 = λ^(-1/2): dλ2/dλ = −½ λ^(-3/2)
+        Loading::Uniaxial => s_el + s2 * (-0.5 * l.powf(-1.5)),
+    };
+    close(path, -derivative(|x| co(x, eps), l), "S_electric");
+    // Electrostrictive, consistent form.
+    let eps_of =
+        |x: f64| VACUUM_PERMITTIVITY * ve.relative_with_derivative(loading.kinematics(x).i1).0;
+    let (er, der) = ve.relative_with_derivative(k.i1);
+    let e = VACUUM_PERMITTIVITY * er;
+    let s_c = loading.electric_stress(e, phi, inv_h0_sq, &k)
+        + loading.electrostriction_stress(VACUUM_PERMITTIVITY * der, phi, inv_h0_sq, &k);
+    let s2c = loading.second_stress(s_c, e, phi, inv_h0_sq, &k);
+    let path_c = match loading {
+        Loading::Equibiaxial => m * s_c,
+        Loading::Uniaxial => s_c + s2c * (-0.5 * l.powf(-1.5)),
+    };
+    close(
+        path_c,
+        -derivative(|x| co(x, eps_of(x)), l),
+        "S_electrostrictive",
+    );
+}
+
 /// m·S_eq = dU_eq/dλ, m·S_branch = ∂U_b/∂λ, force = −∂U_b/∂λv, and the electrical stress equals
 /// −(1/m) ∂/∂λ of the electrostatic co-energy ½ ε φ² shape/H0² at fixed φ (constant ε, and
 /// electrostrictive with the consistent term). Uniaxial: S1 + S2 dλ2/dλ is the path derivative.
@@ -62,63 +128,10 @@ fn stresses_are_derivatives_of_the_stored_energy() {
     let (phi, inv_h0_sq) = (1234.0, 1.0e6);
     let ve = Permittivity::<f64>::paper_quasi_static();
     for loading in [Loading::Equibiaxial, Loading::Uniaxial] {
-        let m: f64 = loading.loaded_directions();
         for &l in &[1.2, 2.5, 3.0, 4.1] {
             for &lv in &[1.1, 2.7, 3.3] {
-                let k = loading.kinematics(l);
-                let u_eq = |x: f64| equilibrium_energy(mu, &loading.kinematics(x));
-                close(
-                    m * loading.equilibrium_stress(mu, &k),
-                    derivative(u_eq, l),
-                    "S_eq",
-                );
-                let u_b =
-                    |x: f64, v: f64| loading.branch_energy(beta_mu, &loading.kinematics(x), v);
-                close(
-                    m * loading.branch_stress(beta_mu, &k, lv),
-                    derivative(|x| u_b(x, lv), l),
-                    "S_branch",
-                );
-                close(
-                    loading.viscous_force(beta_mu, &k, lv),
-                    -derivative(|v| u_b(l, v), lv),
-                    "viscous force",
-                );
-                // Electrical: co-energy per reference volume ½ ε φ² shape / H0².
-                let eps = 6.4 * VACUUM_PERMITTIVITY;
-                let co =
-                    |x: f64, e: f64| 0.5 * e * phi * phi * inv_h0_sq * loading.kinematics(x).shape;
-                let s_el = loading.electric_stress(eps, phi, inv_h0_sq, &k);
-                let s2 = loading.second_stress(s_el, eps, phi, inv_h0_sq, &k);
-                let path = match loading {
-                    Loading::Equibiaxial => m * s_el,
-                    // λ2 = λ^(-1/2): dλ2/dλ = −½ λ^(-3/2)
-                    Loading::Uniaxial => s_el + s2 * (-0.5 * l.powf(-1.5)),
-                };
-                close(path, -derivative(|x| co(x, eps), l), "S_electric");
-                // Electrostrictive, consistent form.
-                let eps_of = |x: f64| {
-                    VACUUM_PERMITTIVITY * ve.relative_with_derivative(loading.kinematics(x).i1).0
-                };
-                let (er, der) = ve.relative_with_derivative(k.i1);
-                let e = VACUUM_PERMITTIVITY * er;
-                let s_c = loading.electric_stress(e, phi, inv_h0_sq, &k)
-                    + loading.electrostriction_stress(
-                        VACUUM_PERMITTIVITY * der,
-                        phi,
-                        inv_h0_sq,
-                        &k,
-                    );
-                let s2c = loading.second_stress(s_c, e, phi, inv_h0_sq, &k);
-                let path_c = match loading {
-                    Loading::Equibiaxial => m * s_c,
-                    Loading::Uniaxial => s_c + s2c * (-0.5 * l.powf(-1.5)),
-                };
-                close(
-                    path_c,
-                    -derivative(|x| co(x, eps_of(x)), l),
-                    "S_electrostrictive",
-                );
+                check_mechanical_stresses(loading, mu, beta_mu, l, lv);
+                check_electric_stresses(loading, &ve, phi, inv_h0_sq, l);
             }
         }
     }
