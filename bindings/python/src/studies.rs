@@ -6,7 +6,7 @@ use crate::kwargs::{self, Group};
 use deg_host::failure_report::{window_envelope, CycleJson};
 use deg_host::replay::replay_case;
 use deg_scenario::case::Case;
-use deg_scenario::scenario::{resolve, DriveKind};
+use deg_scenario::scenario::{resolve, DriveKind, Scenario};
 use deg_scenario::settings::Settings;
 use deg_scenario::trace::{self, TraceLimits};
 use deg_sim::progress::Progress;
@@ -92,6 +92,78 @@ fn at_sample(e: HostError) -> PyErr {
 
 type Samples<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
 
+/// The sample times [s] of `len` samples: uniform from t = 0 every `dt_s`, or `times_s`;
+/// exactly one of the two must be given.
+fn sample_times(
+    len: usize,
+    dt_s: Option<f64>,
+    times_s: Option<&Samples<'_>>,
+) -> PyResult<Vec<f64>> {
+    match (dt_s, times_s) {
+        (Some(dt), None) if dt.is_finite() && dt > 0.0 => {
+            Ok((0..len).map(|k| k as f64 * dt).collect())
+        }
+        (Some(dt), None) => Err(PyValueError::new_err(format!(
+            "dt_s = {dt}: expected the samples' spacing in s, finite and > 0"
+        ))),
+        (None, Some(t)) => Ok(t.as_array().to_vec()),
+        _ => Err(PyValueError::new_err(
+            "give either dt_s (uniform samples from t = 0) or times_s, not both",
+        )),
+    }
+}
+
+/// The times and the battery voltages (if given) have one value per stretch sample.
+fn check_sample_counts(
+    stretch_len: usize,
+    times_len: usize,
+    battery: Option<&[f64]>,
+) -> PyResult<()> {
+    for (name, len) in [
+        ("times_s", times_len),
+        ("battery_v", battery.map_or(stretch_len, <[f64]>::len)),
+    ] {
+        if len != stretch_len {
+            return Err(PyValueError::new_err(format!(
+                "{name} has {len} samples but stretch has {stretch_len}: expected one per sample"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The replay case of the recorded trace, parsed and checked as `deg replay` parses a file
+/// (its limits and battery ramp from `scenario`).
+fn trace_case(
+    scenario: Scenario,
+    times: &[f64],
+    stretch: &[f64],
+    battery: Option<&[f64]>,
+) -> PyResult<Case> {
+    let o = &scenario.spec.options;
+    let limits = TraceLimits {
+        stretch_min: o.stretch_min,
+        stretch_max: o.stretch_max,
+        battery_max_v: o.battery_max_v,
+    };
+    let text = trace_text(times, stretch, battery);
+    let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
+    let trace =
+        trace::parse(Path::new("stretch"), text.as_bytes(), &limits, ramp).map_err(at_sample)?;
+    // The same floor as `deg replay`: a trace sampled far more coarsely than its cycles is
+    // refused; the warning above the floor is not raised in Python.
+    let (t, y) = trace.excitation.stretch.samples();
+    let notes = deg_scenario::preflight::trace_resolution(t, y, scenario.dt_s)
+        .map_err(host_error)?
+        .into_iter()
+        .collect();
+    Ok(Case {
+        scenario,
+        drive: deg_scenario::case::Drive::Trace(trace),
+        notes,
+    })
+}
+
 /// replay(stretch, dt_s=None, times_s=None, battery_v=None, **params) -> dict
 ///
 /// `deg replay` of a recorded stretch, on the core or (`engine="reference"`) the reference: `stretch` [–] sampled every `dt_s` [s] from t = 0, or
@@ -111,60 +183,11 @@ pub fn replay<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let settings = kwargs::settings(None, params, ALL)?;
     let stretch = stretch.as_array().to_vec();
-    let times: Vec<f64> = match (dt_s, &times_s) {
-        (Some(dt), None) if dt.is_finite() && dt > 0.0 => {
-            (0..stretch.len()).map(|k| k as f64 * dt).collect()
-        }
-        (Some(dt), None) => {
-            return Err(PyValueError::new_err(format!(
-                "dt_s = {dt}: expected the samples' spacing in s, finite and > 0"
-            )))
-        }
-        (None, Some(t)) => t.as_array().to_vec(),
-        _ => {
-            return Err(PyValueError::new_err(
-                "give either dt_s (uniform samples from t = 0) or times_s, not both",
-            ))
-        }
-    };
+    let times = sample_times(stretch.len(), dt_s, times_s.as_ref())?;
     let battery = battery_v.map(|b| b.as_array().to_vec());
-    for (name, len) in [
-        ("times_s", times.len()),
-        (
-            "battery_v",
-            battery.as_ref().map_or(stretch.len(), Vec::len),
-        ),
-    ] {
-        if len != stretch.len() {
-            return Err(PyValueError::new_err(format!(
-                "{name} has {len} samples but stretch has {}: expected one per sample",
-                stretch.len()
-            )));
-        }
-    }
+    check_sample_counts(stretch.len(), times.len(), battery.as_deref())?;
     let scenario = resolve(&settings, DriveKind::Trace).map_err(host_error)?;
-    let o = &scenario.spec.options;
-    let limits = TraceLimits {
-        stretch_min: o.stretch_min,
-        stretch_max: o.stretch_max,
-        battery_max_v: o.battery_max_v,
-    };
-    let text = trace_text(&times, &stretch, battery.as_deref());
-    let ramp = (scenario.drive.battery_v, scenario.drive.ramp_s);
-    let trace =
-        trace::parse(Path::new("stretch"), text.as_bytes(), &limits, ramp).map_err(at_sample)?;
-    // The same floor as `deg replay`: a trace sampled far more coarsely than its cycles is
-    // refused; the warning above the floor is not raised in Python.
-    let (t, y) = trace.excitation.stretch.samples();
-    let notes = deg_scenario::preflight::trace_resolution(t, y, scenario.dt_s)
-        .map_err(host_error)?
-        .into_iter()
-        .collect();
-    let case = Case {
-        scenario,
-        drive: deg_scenario::case::Drive::Trace(trace),
-        notes,
-    };
+    let case = trace_case(scenario, &times, &stretch, battery.as_deref())?;
     let steps = case.steps().map_err(host_error)?;
     let grid = Grid {
         start: 0,
