@@ -19,37 +19,25 @@
 //! a seed gives the same trace on every platform and in every version. The firmware's sea
 //! ([`deg_core::Sea`]) draws from the same spectrum with fewer components, stepped by phasors.
 
-use deg_core::splitmix_uniform as uniform;
+use deg_core::{splitmix_uniform as uniform, SeaSettings};
 use std::f64::consts::TAU;
 
-/// The settings of a generated wave trace.
+/// The settings of a generated wave trace: the sea's spectrum and mapping
+/// ([`SeaSettings`], shared with the firmware's [`deg_core::Sea`]) and the number of
+/// spectral components summed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WaveSettings {
-    /// Mean stretch λo.
-    pub mean_stretch: f64,
-    /// Peak period Tp of the spectrum, s.
-    pub peak_period_s: f64,
-    /// Shortest wave period kept, s.
-    pub period_min_s: f64,
-    /// Longest wave period kept, s.
-    pub period_max_s: f64,
-    /// Standard deviation of the linear sum, in stretch.
-    pub stroke_std: f64,
-    /// Largest excursion from λo (soft limit A).
-    pub stroke_limit: f64,
+    /// The spectrum, its band of periods and the mapping to stretch.
+    pub sea: SeaSettings,
     /// Number of spectral components.
     pub components: usize,
 }
 
 impl Default for WaveSettings {
+    /// The core's default sea ([`SeaSettings::default`]) in 64 components.
     fn default() -> Self {
         WaveSettings {
-            mean_stretch: 3.0,
-            peak_period_s: 6.0,
-            period_min_s: 2.0,
-            period_max_s: 10.0,
-            stroke_std: 0.25,
-            stroke_limit: 0.8,
+            sea: SeaSettings::default(),
             components: 64,
         }
     }
@@ -67,8 +55,9 @@ impl Waves {
     /// The sea of `seed`.
     pub fn new(settings: WaveSettings, seed: u64) -> Self {
         let mut rng = seed;
-        let wp = TAU / settings.peak_period_s;
-        let (w_lo, w_hi) = (TAU / settings.period_max_s, TAU / settings.period_min_s);
+        let sea = settings.sea;
+        let wp = TAU / sea.peak_period_s;
+        let (w_lo, w_hi) = (TAU / sea.period_max_s, TAU / sea.period_min_s);
         let n = settings.components.max(1);
         let dw = (w_hi - w_lo) / n as f64;
         let mut components: Vec<(f64, f64, f64)> = (0..n)
@@ -79,7 +68,7 @@ impl Waves {
             })
             .collect();
         let variance: f64 = components.iter().map(|c| 0.5 * c.0 * c.0).sum();
-        let scale = settings.stroke_std / variance.sqrt();
+        let scale = sea.stroke_std / variance.sqrt();
         for c in &mut components {
             c.0 *= scale;
         }
@@ -96,8 +85,9 @@ impl Waves {
             .iter()
             .map(|&(a, w, p)| a * (w * t_s + p).cos())
             .sum();
-        let lim = self.settings.stroke_limit;
-        self.settings.mean_stretch + lim * (x / lim).tanh()
+        let sea = &self.settings.sea;
+        let lim = sea.stroke_limit;
+        sea.mean_stretch + lim * (x / lim).tanh()
     }
 }
 
