@@ -9,10 +9,13 @@ use deg_core::{BreakdownLaw, ControlSettings, Params};
 use deg_plot::figure::{self, Line, LineChart, Panels, Stroke, COLORS};
 use deg_scenario::si::si_number;
 use deg_scenario::trace::{self, TraceLimits};
-use deg_sim::control_run::{run_recorded, ControlPoint, ControlTotals, CycleRow, Strategy};
+use deg_sim::control_run::{run_recorded, ControlPoint, ControlTotals, Strategy};
 use deg_sim::error::{HostError, OutputError};
+use rows::{rows_csv, table};
 use serde::Serialize;
 use std::path::PathBuf;
+
+mod rows;
 
 const AFTER: &str = "The model is the paper's viscoelastic electrostrictive one (VE, λo and \
 Rext as in Table 3) with the core's breakdown law (or --breakdown, --breakdown-strength); the core steps at --dt through the trace's monotone cubic interpolant. A \
@@ -192,66 +195,6 @@ fn report(strategy: Strategy, t: &ControlTotals) -> Report {
         breakdown_steps: t.breakdown_steps,
         tension_lost_steps: t.tension_lost_steps,
     }
-}
-
-const HEADER: &str = "start_s,duration_s,voltage_v,min_applied_v,delta_e_j,max_field_ratio,\
-tension_lost_steps,predicted_delta_e_j,predicted_max_field_ratio,control_flags";
-
-fn rows_csv(rows: &[CycleRow]) -> String {
-    let mut text = String::from(HEADER) + "\n";
-    for r in rows {
-        text.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{}\n",
-            r.start_s,
-            r.duration_s,
-            r.voltage_v,
-            r.min_applied_v,
-            r.delta_e_j,
-            r.max_field_ratio,
-            r.tension_lost_steps,
-            r.predicted_delta_e_j,
-            r.predicted_max_field_ratio,
-            r.control_flags
-        ));
-    }
-    text
-}
-
-fn table(strategy: Strategy, margin: f64, t: &ControlTotals, rows: &[CycleRow]) -> String {
-    let mut text = format!(
-        "strategy {}: {} cycles, E_in {:.4} J, E_out {:.4} J, ΔE {:.4} J\n\
-         max E/E_B {:.4} (rule <= {:.4}), breakdown steps {}, tension lost in {} of {} steps \
-         (rule <= {}): {}\n\n",
-        strategy.name(),
-        t.cycles,
-        t.e_in_j,
-        t.e_out_j,
-        t.delta_e_j,
-        t.max_field_ratio,
-        ControlTotals::field_ratio_limit(margin),
-        t.breakdown_steps,
-        t.tension_lost_steps,
-        t.steps,
-        t.tension_lost_limit(),
-        if t.passes(margin) { "passes" } else { "fails" },
-    );
-    text.push_str("  start [s]  length [s]  voltage [V]  min applied [V]  ΔE [J]     E/E_B  lost  predicted ΔE [J]  predicted E/E_B  flags\n");
-    for r in rows {
-        text.push_str(&format!(
-            "{:11.3} {:11.3} {:12.1} {:16.1} {:10.5} {:6.3} {:5} {:17.5} {:16.3} {:6}\n",
-            r.start_s,
-            r.duration_s,
-            r.voltage_v,
-            r.min_applied_v,
-            r.delta_e_j,
-            r.max_field_ratio,
-            r.tension_lost_steps,
-            r.predicted_delta_e_j,
-            r.predicted_max_field_ratio,
-            r.control_flags
-        ));
-    }
-    text
 }
 
 fn plot(
