@@ -68,6 +68,23 @@ impl ControlTotals {
     pub fn tension_lost_limit(&self) -> f64 {
         1e-3 * self.steps as f64
     }
+
+    /// Counts one step of field ratio `ratio` (breakdown when ≥ 1), with the tension `lost` or
+    /// not.
+    fn count(&mut self, ratio: f64, lost: bool) {
+        self.max_field_ratio = self.max_field_ratio.max(ratio);
+        self.breakdown_steps += (ratio >= 1.0) as u64;
+        self.tension_lost_steps += lost as u64;
+    }
+
+    /// Takes the cycles and the energies of the run's end from `model`.
+    fn close<const N: usize>(&mut self, model: &Generator<f64, N>) {
+        let e = model.window();
+        self.cycles = model.cycles().completed();
+        self.e_in_j = e.e_in;
+        self.e_out_j = e.e_out;
+        self.delta_e_j = e.delta_e();
+    }
 }
 
 /// One completed cycle.
@@ -113,6 +130,24 @@ pub struct ControlPoint {
     pub field_ratio: f64,
     /// ΔE = E_out − E_in since the start, J.
     pub delta_e_j: f64,
+}
+
+impl ControlPoint {
+    /// The point of `model` at `time_s`, with `voltage_v` applied and field ratio `ratio`.
+    fn of<const N: usize>(
+        model: &Generator<f64, N>,
+        time_s: f64,
+        voltage_v: f64,
+        ratio: f64,
+    ) -> Self {
+        ControlPoint {
+            time_s,
+            stretch: model.stretch(),
+            voltage_v,
+            field_ratio: ratio,
+            delta_e_j: model.window().delta_e(),
+        }
+    }
 }
 
 /// Runs `params` for `duration_s` at step `settings.step_s` on `stretch(t)`, with the voltage
@@ -237,18 +272,10 @@ pub fn run_recorded<const N: usize>(
         let flags = model.advance(input);
         let ratio = model.margins().field_ratio;
         let lost = flags.contains(Flags::TENSION_LOST);
-        totals.max_field_ratio = totals.max_field_ratio.max(ratio);
-        totals.breakdown_steps += (ratio >= 1.0) as u64;
-        totals.tension_lost_steps += lost as u64;
+        totals.count(ratio, lost);
         tally.add(ratio, lost, battery_v, model.stretch());
         if every > 0 && k % every == 0 {
-            points.push(ControlPoint {
-                time_s: k as f64 * h,
-                stretch: model.stretch(),
-                voltage_v: battery_v,
-                field_ratio: ratio,
-                delta_e_j: model.window().delta_e(),
-            });
+            points.push(ControlPoint::of(&model, k as f64 * h, battery_v, ratio));
         }
         let decision = match strategy {
             Strategy::Mpc => control.observe(&model, flags),
@@ -262,11 +289,7 @@ pub fn run_recorded<const N: usize>(
             pending = decision.unwrap_or_default();
         }
     }
-    let e = model.window();
-    totals.cycles = model.cycles().completed();
-    totals.e_in_j = e.e_in;
-    totals.e_out_j = e.e_out;
-    totals.delta_e_j = e.delta_e();
+    totals.close(&model);
     Ok((totals, rows, points))
 }
 
