@@ -12,13 +12,15 @@
 //! ([`crate::Generator::margins`], the breakdown law of its parameters, docs/model.md §13).
 
 mod controller;
+mod decision;
 mod envelope;
 mod memory;
 mod sea;
 mod search;
 mod settings;
 
-pub use controller::{ControlFlags, Controller, Decision, Prediction};
+pub use controller::Controller;
+pub use decision::{ControlFlags, Decision, Prediction};
 pub use envelope::{Stroke, StrokeEnvelope, MAX_ENVELOPE_CYCLES};
 pub use memory::StretchMemory;
 pub use sea::{splitmix_uniform, Sea, SeaSettings};

@@ -1,7 +1,7 @@
 //! The search of a decision: the highest candidate voltage whose predicted cycle keeps the
 //! limits, by bisection over the evenly spaced candidates.
 
-use super::controller::Prediction;
+use super::decision::Prediction;
 use crate::real::Real;
 
 /// What a search found and what it cost.
