@@ -42,6 +42,7 @@
 mod accounting;
 mod derived;
 mod failure;
+mod load;
 mod node;
 mod readout;
 mod stages;
