@@ -484,5 +484,7 @@ fields! {
         ControlEnvelopeCycles = "control.envelope_cycles": "Controller: cycles whose largest stroke it plans for.",
         ControlMinCycleSteps = "control.min_cycle_steps": "Controller: fewest steps of a trusted cycle.",
         ControlMemory = "control.memory": "Controller: samples of its stretch memory.",
+        ControlDrainLoad = "control.drain_load_ohm": "Controller: the load the guard after the peak switches to, Ω.",
+        ControlDrainFraction = "control.drain_fraction": "Controller: share of the mechanical stress at which the guard drains.",
     }
 }

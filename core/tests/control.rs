@@ -40,6 +40,7 @@ fn run(
     let mut out: Vec<(Decision<f64>, f64, f64)> = Vec::new();
     let mut peak = 0.0f64;
     for k in 1..=(seconds / STEP_S) as u64 {
+        c.apply_load(&mut g);
         let input = StepInput {
             stretch: stretch(k as f64 * STEP_S),
             battery_v: c.voltage(),
@@ -164,12 +165,14 @@ fn the_memory_keeps_samples_on_its_stride_when_it_compacts() {
 
 #[test]
 fn on_a_steady_cosine_the_prediction_matches_the_realised_cycle() {
-    // A repeating drive, planned as the last cycle repeated (no safety factor, one cycle of
-    // envelope): what remains is the error of the coarse replay (64 samples a cycle instead of
+    // A repeating drive, planned as the last cycle repeated (one cycle of envelope): what remains is the error of the coarse replay (64 samples a cycle instead of
     // 2 000 steps) and of the state's drift from one cycle to the next.
+    // The guard after the peak is off: it latches at a replay step (~31 ms) where the loop
+    // latches at a 1 ms step, an error of its own (docs/control.md).
     let s = ControlSettings {
         stroke_scale: 1.0,
         envelope_cycles: 1,
+        drain_fraction: 0.0,
         ..ControlSettings::default_for_step(STEP_S)
     };
     let decisions = run(s, 60.0, |t| drive(t, 2.0, 0.0));
@@ -200,6 +203,7 @@ fn the_charge_guard_keeps_the_charge_within_the_plan_when_a_wave_outgrows_it() {
     let (mut planned, mut largest, mut lowered) = (0.0f64, 0.0f64, false);
     for k in 1..=(24.0 / STEP_S) as u64 {
         let t = k as f64 * STEP_S;
+        c.apply_load(&mut g);
         let input = StepInput {
             stretch: stretch(t),
             battery_v: c.voltage(),

@@ -1,6 +1,7 @@
 //! The controller proper: record, predict, choose.
 
 use super::decision::{ControlFlags, Decision, Prediction};
+use super::drain::DrainGuard;
 use super::envelope::StrokeEnvelope;
 use super::memory::StretchMemory;
 use super::search::highest_safe;
@@ -35,6 +36,10 @@ pub struct Controller<T, const M: usize> {
     cycle_ratio: T,
     cycle_tension_lost: bool,
     boundaries: u32,
+    /// The load guard after the peak of the cycle in progress.
+    drain: DrainGuard,
+    /// The model's own load, Ω, as seen while the guard did not act (the replays start at it).
+    base_load: T,
 }
 
 impl<T: Real, const M: usize> Controller<T, M> {
@@ -63,6 +68,8 @@ impl<T: Real, const M: usize> Controller<T, M> {
             cycle_ratio: T::ZERO,
             cycle_tension_lost: false,
             boundaries: 0,
+            drain: DrainGuard::default(),
+            base_load: T::ZERO,
         })
     }
 
@@ -70,6 +77,34 @@ impl<T: Real, const M: usize> Controller<T, M> {
     #[inline]
     pub fn voltage(&self) -> T {
         self.applied
+    }
+
+    /// The effective load to apply now, Ω: the drain load while the guard after the peak acts,
+    /// `None` for the circuit's own.
+    #[inline]
+    pub fn load_ohm(&self) -> Option<T> {
+        self.drain
+            .draining()
+            .then_some(self.settings.drain_load_ohm)
+    }
+
+    /// Sets `model`'s load for the next step ([`Generator::set_load`]): the drain load while
+    /// the guard acts, the model's own otherwise (as this controller last saw it without the
+    /// guard). Returns the load applied, Ω. Call it before every step, as
+    /// [`Controller::voltage`] is applied.
+    #[inline]
+    pub fn apply_load<const N: usize>(&self, model: &mut Generator<T, N>) -> T {
+        let load = match self.load_ohm() {
+            Some(drain) => drain,
+            None if self.base_load > T::ZERO => self.base_load,
+            None => return model.params().circuit.rext_ohm,
+        };
+        if model.params().circuit.rext_ohm != load {
+            // Both loads are valid: the drain load was checked with the settings, the base
+            // load is the model's own; on an error the model keeps its load.
+            let _ = model.set_load(load);
+        }
+        load
     }
 
     /// The priming voltage decided for the cycle in progress, V.
@@ -104,7 +139,12 @@ impl<T: Real, const M: usize> Controller<T, M> {
         self.memory.push(model.stretch());
         self.cycle_ratio = self.cycle_ratio.max(self.field_ratio(model));
         self.cycle_tension_lost |= flags.contains(Flags::TENSION_LOST);
+        if !self.drain.draining() {
+            self.base_load = model.params().circuit.rext_ohm;
+        }
         if !flags.contains(Flags::CYCLE_CLOSED) {
+            let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
+            self.drain.observe(model, flags, fraction, field);
             self.applied = self.guarded(model);
             return None;
         }
@@ -113,6 +153,7 @@ impl<T: Real, const M: usize> Controller<T, M> {
         self.charge_cap = self.cap_of(&decision);
         self.applied = self.guarded(model);
         self.memory.restart(model.stretch());
+        self.drain.restart();
         self.cycle_ratio = T::ZERO;
         self.cycle_tension_lost = false;
         Some(decision)
@@ -189,6 +230,9 @@ impl<T: Real, const M: usize> Controller<T, M> {
     pub fn predict<const N: usize>(&self, model: &Generator<T, N>, voltage_v: T) -> Prediction<T> {
         let mut copy = model.clone();
         copy.reset_window();
+        // The base load is valid: it is the model's own (checked when the model was built).
+        let _ = copy.set_load(self.base_load);
+        let mut drain = DrainGuard::default();
         let mem = &self.memory;
         let now = model.stretch();
         let plan = self.plan();
@@ -225,6 +269,16 @@ impl<T: Real, const M: usize> Controller<T, M> {
                 dt_s,
             };
             let flags = copy.advance(input);
+            if !drain.draining()
+                && drain.observe(
+                    &copy,
+                    flags,
+                    self.settings.drain_fraction,
+                    self.drain_field(),
+                )
+            {
+                let _ = copy.set_load(self.settings.drain_load_ohm);
+            }
             p.steps += 1;
             p.trusted &= flags.bits() & untrusted.bits() == 0;
             // Until the diode first conducts the battery does not act: the cycle in progress
@@ -274,6 +328,11 @@ impl<T: Real, const M: usize> Controller<T, M> {
             rise_gain,
             fall_gain,
         }
+    }
+
+    /// The field ratio at which the guard after the peak drains.
+    fn drain_field(&self) -> T {
+        self.settings.field_margin * T::from_f64(crate::control::drain::FIELD_SHARE)
     }
 
     fn is_safe(&self, p: &Prediction<T>) -> bool {

@@ -13,6 +13,7 @@
 
 mod controller;
 mod decision;
+mod drain;
 mod envelope;
 mod memory;
 mod sea;

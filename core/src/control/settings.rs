@@ -38,12 +38,20 @@ pub struct ControlSettings<T> {
     pub charge_guard: bool,
     /// Fewest control steps a recorded cycle must span to be trusted (≥ 1).
     pub min_cycle_steps: u32,
+    /// The effective load the guard after the peak switches to, Ω (the range of
+    /// `circuit.rext_ohm`): a switched converter drawing the trapped charge faster.
+    pub drain_load_ohm: T,
+    /// The share of the mechanical stress the electrical stress εE² may take after the peak
+    /// before the guard switches to `drain_load_ohm` (in [0, 1); 0: no guard).
+    pub drain_fraction: T,
 }
 
 impl<T: Real> ControlSettings<T> {
     /// Margin 0.6, 0.1–10 kV, 500 V per cycle, 17 candidates, start at 1 kV, 1 ms steps, the
-    /// rise to the highest crest and the fall to the lowest trough of the last 16 cycles, the
-    /// fall times 1.15, the charge guard on, cycles of at least 100 steps.
+    /// rise to the highest crest and the fall to the lowest trough of the last 16 cycles
+    /// (unscaled), the charge guard on, cycles of at least 100 steps, and the guard after the
+    /// peak switching to 10 MΩ when the electrical stress reaches 95 % of the mechanical one or
+    /// the field the margin (docs/control.md).
     pub fn default_for_step(step_s: T) -> Self {
         ControlSettings {
             field_margin: T::from_f64(0.6),
@@ -53,10 +61,12 @@ impl<T: Real> ControlSettings<T> {
             initial_v: T::from_f64(1000.0),
             candidates: 17,
             step_s,
-            stroke_scale: T::from_f64(1.15),
+            stroke_scale: T::ONE,
             envelope_cycles: 16,
             charge_guard: true,
             min_cycle_steps: 100,
+            drain_load_ohm: T::from_f64(10.0e6),
+            drain_fraction: T::from_f64(0.95),
         }
     }
 
@@ -116,6 +126,22 @@ impl<T: Real> ControlSettings<T> {
             1.0,
             f64::MAX,
             ">= 1",
+        )?;
+        let load = ParamField::CircuitRext.range();
+        if let Some(range) = load.filter(|r| !r.contains(self.drain_load_ohm.to_f64())) {
+            return Err(ParamError::new(
+                ParamField::ControlDrainLoad,
+                None,
+                self.drain_load_ohm,
+                range.expected,
+            ));
+        }
+        within(
+            ParamField::ControlDrainFraction,
+            self.drain_fraction,
+            0.0,
+            1.0 - f64::EPSILON,
+            "in [0, 1)",
         )?;
         Ok(())
     }

@@ -261,7 +261,10 @@ pub fn run_recorded<const N: usize>(
     let mut pending = Decision::default();
     for k in 1..=steps {
         let battery_v = match strategy {
-            Strategy::Mpc => control.voltage(),
+            Strategy::Mpc => {
+                control.apply_load(&mut model);
+                control.voltage()
+            }
             Strategy::Fixed(v) => v,
         };
         let input = StepInput {
