@@ -123,14 +123,23 @@ fn ratio_per_held_out_seed() {
     report(settings(), &[31, 32, 33, 34]);
 }
 
-/// The design seeds with the smaller safety factor on the planned fall that the controller
-/// had before planning for the highest crest (a sensitivity, not a setting),
-/// `cargo test --release --test control_waves -- --ignored --nocapture shallower_troughs`.
+/// Seeds picked after the guard after the peak was designed (41–44), run once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_new_seed`.
 #[test]
 #[ignore]
-fn ratio_per_design_seed_shallower_troughs() {
+fn ratio_per_new_seed() {
+    report(settings(), &[41, 42, 43, 44]);
+}
+
+/// The design seeds without the guard after the peak, the plan's fall × 1.15 as before it (a
+/// sensitivity, not a setting),
+/// `cargo test --release --test control_waves -- --ignored --nocapture without_the_guard`.
+#[test]
+#[ignore]
+fn ratio_per_design_seed_without_the_guard() {
     let s = ControlSettings {
-        stroke_scale: 1.05,
+        stroke_scale: 1.15,
+        drain_fraction: 0.0,
         ..settings()
     };
     report(s, &[11, 12, 13, 14]);

@@ -48,6 +48,7 @@ fn host_controlled_case() -> HostControlled {
     let mut seen = Flags::NONE;
     let (mut steps, mut decisions) = (0u32, 0u32);
     while model.cycles().completed() < CYCLES && steps < MAX_STEPS {
+        let load = control.apply_load(&mut model);
         let battery_v = control.voltage();
         let input = StepInput {
             stretch: sea.advance(),
@@ -60,6 +61,7 @@ fn host_controlled_case() -> HostControlled {
         steps += 1;
         seen |= flags;
         hash = mix(mix(hash, battery_v.to_bits()), flags.bits() as u32);
+        hash = mix(hash, load.to_bits());
         if let Some(d) = decision {
             decisions += 1;
             hash = mix(mix(hash, d.voltage_v.to_bits()), d.flags.0 as u32);

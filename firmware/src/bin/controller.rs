@@ -97,6 +97,7 @@ fn main() -> ! {
     let (mut step_max, mut step_total) = (0u32, 0u64);
     let (mut stack, mut saturated) = (0usize, false);
     while model.cycles().completed() < CYCLES && steps < MAX_STEPS {
+        let load = control.apply_load(&mut model);
         let battery_v = control.voltage();
         let input = StepInput {
             stretch: sea.advance(),
@@ -118,6 +119,7 @@ fn main() -> ! {
         steps += 1;
         seen |= flags;
         hash = mix(mix(hash, battery_v.to_bits()), flags.bits() as u32);
+        hash = mix(hash, load.to_bits());
         let advance = counter.between(t0, t1);
         let observe = counter.between(t2, t3);
         if let Some(mark) = mark {
