@@ -30,7 +30,7 @@ fn a_load_set_before_the_first_step_runs_as_one_built_with_it() {
             battery_v: 2000.0,
             dt_s: STEP_S,
         };
-        let (a, b) = (switched.step(input).clone(), built.step(input).clone());
+        let (a, b) = (*switched.step(input), *built.step(input));
         assert_eq!(a.hash_into(0), b.hash_into(0), "step {k}");
     }
     assert_eq!(
