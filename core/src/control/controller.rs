@@ -243,11 +243,6 @@ impl<T: Real, const M: usize> Controller<T, M> {
             trusted: true,
             ..Prediction::default()
         };
-        let untrusted = Flags::from_bits(
-            Flags::INPUT_INVALID.bits()
-                | Flags::INPUT_SATURATED.bits()
-                | Flags::DIODE_NOT_CONVERGED.bits(),
-        );
         let tail = (mem.tail_steps() > 0).then(|| {
             (
                 mem.latest(),
@@ -269,18 +264,9 @@ impl<T: Real, const M: usize> Controller<T, M> {
                 dt_s,
             };
             let flags = copy.advance(input);
-            if !drain.draining()
-                && drain.observe(
-                    &copy,
-                    flags,
-                    self.settings.drain_fraction,
-                    self.drain_field(),
-                )
-            {
-                let _ = copy.set_load(self.settings.drain_load_ohm);
-            }
+            self.replay_drain(&mut drain, &mut copy, flags);
             p.steps += 1;
-            p.trusted &= flags.bits() & untrusted.bits() == 0;
+            p.trusted &= flags.bits() & UNTRUSTED.bits() == 0;
             // Until the diode first conducts the battery does not act: the cycle in progress
             // ends as it would at any candidate, and judging it would judge none of them.
             acting |= flags.contains(Flags::CONDUCTING);
@@ -330,6 +316,20 @@ impl<T: Real, const M: usize> Controller<T, M> {
         }
     }
 
+    /// The load guard in a replay: `copy` switches to the drain load when the guard latches
+    /// and keeps it to the replay's end (the loop releases it when the diode conducts again).
+    fn replay_drain<const N: usize>(
+        &self,
+        drain: &mut DrainGuard,
+        copy: &mut Generator<T, N>,
+        flags: Flags,
+    ) {
+        let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
+        if !drain.draining() && drain.observe(copy, flags, fraction, field) {
+            let _ = copy.set_load(self.settings.drain_load_ohm);
+        }
+    }
+
     /// The field ratio at which the guard after the peak drains.
     fn drain_field(&self) -> T {
         self.settings.field_margin * T::from_f64(crate::control::drain::FIELD_SHARE)
@@ -364,6 +364,11 @@ impl<T: Real, const M: usize> Controller<T, M> {
         }
     }
 }
+
+/// A replay step flagged with any of these is not trusted.
+const UNTRUSTED: Flags = Flags::from_bits(
+    Flags::INPUT_INVALID.bits() | Flags::INPUT_SATURATED.bits() | Flags::DIODE_NOT_CONVERGED.bits(),
+);
 
 /// How the recorded cycle maps onto the planned one: samples up to `peak` rise by `rise_gain`
 /// times theirs, the rest fall from the planned peak by `fall_gain` times theirs.

@@ -127,6 +127,12 @@ impl<T: Real> ControlSettings<T> {
             f64::MAX,
             ">= 1",
         )?;
+        self.validate_guard()
+    }
+
+    /// The load guard's settings: a drain load in the range of `circuit.rext_ohm`, a share in
+    /// [0, 1).
+    fn validate_guard(&self) -> Result<(), ParamError> {
         let load = ParamField::CircuitRext.range();
         if let Some(range) = load.filter(|r| !r.contains(self.drain_load_ohm.to_f64())) {
             return Err(ParamError::new(
