@@ -1,5 +1,7 @@
 //! The controller proper: record, predict, choose.
 
+use super::decision::{ControlFlags, Decision, Prediction};
+use super::drain::DrainGuard;
 use super::envelope::StrokeEnvelope;
 use super::memory::StretchMemory;
 use super::search::highest_safe;
@@ -10,77 +12,6 @@ use crate::generator::Generator;
 use crate::output::StepInput;
 use crate::real::Real;
 use crate::registry::ParamField;
-
-/// Status bits of a decision.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct ControlFlags(pub u8);
-
-impl ControlFlags {
-    /// No flag: the best safe candidate was taken.
-    pub const NONE: ControlFlags = ControlFlags(0);
-    /// No full cycle recorded yet: the voltage was held.
-    pub const NOT_READY: ControlFlags = ControlFlags(1 << 0);
-    /// The prediction was not trusted (cycle too short or too long, or every replay flagged
-    /// invalid input, saturation or an unconverged diode): the last safe voltage, within the
-    /// ramp limit, was taken.
-    pub const FALLBACK: ControlFlags = ControlFlags(1 << 1);
-    /// Every trusted candidate broke a limit: the lowest voltage of the ramp window was taken.
-    pub const NO_SAFE_CANDIDATE: ControlFlags = ControlFlags(1 << 2);
-    /// The choice lies on the ramp limit (not on the voltage range's own bound).
-    pub const RAMP_LIMITED: ControlFlags = ControlFlags(1 << 3);
-
-    /// `true` if every bit of `other` is set.
-    #[inline]
-    pub fn contains(self, other: ControlFlags) -> bool {
-        self.0 & other.0 == other.0
-    }
-}
-
-/// What a replay of the coming cycle at one voltage predicts.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Prediction<T> {
-    /// The candidate priming voltage, V.
-    pub voltage_v: T,
-    /// Predicted ΔE = E_out − E_in over the cycle, J.
-    pub delta_e_j: T,
-    /// Predicted change of the energy stored in the membrane's field ½Q²/C over the cycle, J:
-    /// raising the voltage charges the membrane from the battery (E_in) and that energy is
-    /// still there at the cycle's end, so the choice maximises ΔE + this, not ΔE alone.
-    pub stored_change_j: T,
-    /// Predicted largest |E|/E_B over the cycle.
-    pub max_field_ratio: T,
-    /// Predicted largest plate charge over the cycle, C (what the charge guard caps).
-    pub max_charge_c: T,
-    /// Replay steps that flagged a loss of tension (a negative in-plane stress).
-    pub tension_lost_steps: u32,
-    /// Model steps the replay took.
-    pub steps: u32,
-    /// `false` when a replay step flagged invalid or saturated input or an unconverged diode,
-    /// or ΔE is not finite.
-    pub trusted: bool,
-}
-
-impl<T: Real> Prediction<T> {
-    /// What a decision maximises: ΔE + the change of the stored field energy, J.
-    pub fn objective(&self) -> T {
-        self.delta_e_j + self.stored_change_j
-    }
-}
-
-/// A decision at a cycle boundary.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Decision<T> {
-    /// The priming voltage for the coming cycle, V.
-    pub voltage_v: T,
-    /// The voltage of the cycle that just closed, V.
-    pub previous_v: T,
-    /// The chosen candidate's prediction (all zero when none was made).
-    pub prediction: Prediction<T>,
-    /// Model steps of all replays of this decision (its work).
-    pub lookahead_steps: u32,
-    /// How the choice was made.
-    pub flags: ControlFlags,
-}
 
 /// A model-predictive priming-voltage controller with a memory of `M` stretch samples; the
 /// breakdown strength is the model's own (its parameters' breakdown law).
@@ -105,6 +36,10 @@ pub struct Controller<T, const M: usize> {
     cycle_ratio: T,
     cycle_tension_lost: bool,
     boundaries: u32,
+    /// The load guard after the peak of the cycle in progress.
+    drain: DrainGuard,
+    /// The model's own load, Ω, as seen while the guard did not act (the replays start at it).
+    base_load: T,
 }
 
 impl<T: Real, const M: usize> Controller<T, M> {
@@ -133,6 +68,8 @@ impl<T: Real, const M: usize> Controller<T, M> {
             cycle_ratio: T::ZERO,
             cycle_tension_lost: false,
             boundaries: 0,
+            drain: DrainGuard::default(),
+            base_load: T::ZERO,
         })
     }
 
@@ -140,6 +77,34 @@ impl<T: Real, const M: usize> Controller<T, M> {
     #[inline]
     pub fn voltage(&self) -> T {
         self.applied
+    }
+
+    /// The effective load to apply now, Ω: the drain load while the guard after the peak acts,
+    /// `None` for the circuit's own.
+    #[inline]
+    pub fn load_ohm(&self) -> Option<T> {
+        self.drain
+            .draining()
+            .then_some(self.settings.drain_load_ohm)
+    }
+
+    /// Sets `model`'s load for the next step ([`Generator::set_load`]): the drain load while
+    /// the guard acts, the model's own otherwise (as this controller last saw it without the
+    /// guard). Returns the load applied, Ω. Call it before every step, as
+    /// [`Controller::voltage`] is applied.
+    #[inline]
+    pub fn apply_load<const N: usize>(&self, model: &mut Generator<T, N>) -> T {
+        let load = match self.load_ohm() {
+            Some(drain) => drain,
+            None if self.base_load > T::ZERO => self.base_load,
+            None => return model.params().circuit.rext_ohm,
+        };
+        if model.params().circuit.rext_ohm != load {
+            // Both loads are valid: the drain load was checked with the settings, the base
+            // load is the model's own; on an error the model keeps its load.
+            let _ = model.set_load(load);
+        }
+        load
     }
 
     /// The priming voltage decided for the cycle in progress, V.
@@ -174,7 +139,12 @@ impl<T: Real, const M: usize> Controller<T, M> {
         self.memory.push(model.stretch());
         self.cycle_ratio = self.cycle_ratio.max(self.field_ratio(model));
         self.cycle_tension_lost |= flags.contains(Flags::TENSION_LOST);
+        if !self.drain.draining() {
+            self.base_load = model.params().circuit.rext_ohm;
+        }
         if !flags.contains(Flags::CYCLE_CLOSED) {
+            let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
+            self.drain.observe(model, flags, fraction, field);
             self.applied = self.guarded(model);
             return None;
         }
@@ -183,6 +153,7 @@ impl<T: Real, const M: usize> Controller<T, M> {
         self.charge_cap = self.cap_of(&decision);
         self.applied = self.guarded(model);
         self.memory.restart(model.stretch());
+        self.drain.restart();
         self.cycle_ratio = T::ZERO;
         self.cycle_tension_lost = false;
         Some(decision)
@@ -259,6 +230,9 @@ impl<T: Real, const M: usize> Controller<T, M> {
     pub fn predict<const N: usize>(&self, model: &Generator<T, N>, voltage_v: T) -> Prediction<T> {
         let mut copy = model.clone();
         copy.reset_window();
+        // The base load is valid: it is the model's own (checked when the model was built).
+        let _ = copy.set_load(self.base_load);
+        let mut drain = DrainGuard::default();
         let mem = &self.memory;
         let now = model.stretch();
         let plan = self.plan();
@@ -269,11 +243,6 @@ impl<T: Real, const M: usize> Controller<T, M> {
             trusted: true,
             ..Prediction::default()
         };
-        let untrusted = Flags::from_bits(
-            Flags::INPUT_INVALID.bits()
-                | Flags::INPUT_SATURATED.bits()
-                | Flags::DIODE_NOT_CONVERGED.bits(),
-        );
         let tail = (mem.tail_steps() > 0).then(|| {
             (
                 mem.latest(),
@@ -295,8 +264,9 @@ impl<T: Real, const M: usize> Controller<T, M> {
                 dt_s,
             };
             let flags = copy.advance(input);
+            self.replay_drain(&mut drain, &mut copy, flags);
             p.steps += 1;
-            p.trusted &= flags.bits() & untrusted.bits() == 0;
+            p.trusted &= flags.bits() & UNTRUSTED.bits() == 0;
             // Until the diode first conducts the battery does not act: the cycle in progress
             // ends as it would at any candidate, and judging it would judge none of them.
             acting |= flags.contains(Flags::CONDUCTING);
@@ -346,6 +316,25 @@ impl<T: Real, const M: usize> Controller<T, M> {
         }
     }
 
+    /// The load guard in a replay: `copy` switches to the drain load when the guard latches
+    /// and keeps it to the replay's end (the loop releases it when the diode conducts again).
+    fn replay_drain<const N: usize>(
+        &self,
+        drain: &mut DrainGuard,
+        copy: &mut Generator<T, N>,
+        flags: Flags,
+    ) {
+        let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
+        if !drain.draining() && drain.observe(copy, flags, fraction, field) {
+            let _ = copy.set_load(self.settings.drain_load_ohm);
+        }
+    }
+
+    /// The field ratio at which the guard after the peak drains.
+    fn drain_field(&self) -> T {
+        self.settings.field_margin * T::from_f64(crate::control::drain::FIELD_SHARE)
+    }
+
     fn is_safe(&self, p: &Prediction<T>) -> bool {
         p.trusted && p.tension_lost_steps == 0 && p.max_field_ratio <= self.settings.field_margin
     }
@@ -375,6 +364,11 @@ impl<T: Real, const M: usize> Controller<T, M> {
         }
     }
 }
+
+/// A replay step flagged with any of these is not trusted.
+const UNTRUSTED: Flags = Flags::from_bits(
+    Flags::INPUT_INVALID.bits() | Flags::INPUT_SATURATED.bits() | Flags::DIODE_NOT_CONVERGED.bits(),
+);
 
 /// How the recorded cycle maps onto the planned one: samples up to `peak` rise by `rise_gain`
 /// times theirs, the rest fall from the planned peak by `fall_gain` times theirs.
