@@ -195,8 +195,22 @@ fn check_step<T: Real>(
     Ok(())
 }
 
-/// The discrete circuit balance of window `e` closes to `balance_tol` of its gross flows.
-fn check_balance<T: Real>(e: Energies<T>, balance_tol: f64) -> Result<(), TestCaseError> {
+/// The discrete circuit balance of window `e` closes to `balance_tol` of its gross flows,
+/// or to the rounding floor of the node solve when the gross flows are themselves at
+/// rounding level (a battery of millivolts, say).
+///
+/// The floor: the node voltage is resolved to ε_T·V_max (V), and near zero bias the diode's
+/// small-signal conductance Is/(n vT) (S, docs/model.md §4) turns that into a current error,
+/// so each step's power is uncertain by ε_T·(Is/(n vT))·V_max² (W); over the run's duration
+/// `t_s` (s) the energy is uncertain by that times `t_s` (J). For f64 it is ≈ 1e-16 of the
+/// f32 floor and never binds.
+fn check_balance<T: Real>(
+    e: Energies<T>,
+    balance_tol: f64,
+    c: &Case,
+    v_max: f64,
+    t_s: f64,
+) -> Result<(), TestCaseError> {
     let gross = (e.e_in.abs()
         + e.e_out.abs()
         + e.e_c.abs()
@@ -204,9 +218,10 @@ fn check_balance<T: Real>(e: Energies<T>, balance_tol: f64) -> Result<(), TestCa
         + e.d_rs.abs()
         + e.d_ri.abs())
     .to_f64();
+    let rounding = T::EPSILON.to_f64() * (c.is / (c.n * c.vt)) * v_max * v_max * t_s;
     prop_assert!(
-        e.circuit_imbalance().to_f64().abs() <= balance_tol * gross + 1e-30,
-        "imbalance {:e} of {gross:e}",
+        e.circuit_imbalance().to_f64().abs() <= balance_tol * gross + rounding + 1e-30,
+        "imbalance {:e} of {gross:e} (rounding floor {rounding:e})",
         e.circuit_imbalance().to_f64()
     );
     Ok(())
@@ -231,7 +246,13 @@ fn valid_run<T: Real>(c: &Case, balance_tol: f64, smooth: bool) -> Result<(), Te
         v_max = v_max.max(battery);
         check_step(c, out, c_max, v_max, smooth)?;
     }
-    check_balance(g.window(), balance_tol)
+    check_balance(
+        g.window(),
+        balance_tol,
+        c,
+        v_max,
+        g.output_now().time_s.to_f64(),
+    )
 }
 
 proptest! {
