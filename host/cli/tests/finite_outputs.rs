@@ -49,19 +49,12 @@ fn cycle_refuses_geometry_out_of_range_together() {
 fn cycle_fails_naming_the_quantity_and_the_parameter() {
     for (flags, needles) in [
         (vec!["--rext", "1e-300"], vec!["is NaN", "--rext 1e-300 Ω"]),
+        // In f32 a leakage of 1e-40 Ω is below the smallest normal number; the energies come out
+        // NaN. (A diode of n = 1e-9 used to serve here; the diode's bounded Newton start now
+        // solves it to finite numbers that close the energy balance.)
         (
-            vec![
-                "--diode-n",
-                "1n",
-                "--precision",
-                "f32",
-                "--steps-per-cycle",
-                "10",
-                // 10 steps per cycle is below the resolution floor; the case is about the
-                // finite gate, so the floor is lifted.
-                "--force",
-            ],
-            vec!["is NaN", "--diode-n 1e-9"],
+            vec!["--ri", "1e-40", "--precision", "f32"],
+            vec!["is NaN", "--ri 1e-40 Ω"],
         ),
     ] {
         for format in ["json", "csv", "table"] {

@@ -135,7 +135,19 @@ fn trace_stretch_above_the_limit_and_the_flag_that_raises_it() {
         &["replay", "t.csv", "--stretch-max", "30", "--format", "json"],
     );
     assert_eq!(o.code, 0, "{}", o.stderr);
-    assert_eq!(o.stdout.trim(), "[]", "no complete cycle in 1 s");
+    // One rise and fall from a minimum to a minimum is no complete cycle: the whole
+    // second is one row, marked partial (docs/replay.md, "Partial cycles").
+    assert_eq!(
+        o.stdout.matches("\"partial\": true").count(),
+        1,
+        "{}",
+        o.stdout
+    );
+    assert!(
+        !o.stdout.contains("\"partial\": false"),
+        "no complete cycle in 1 s: {}",
+        o.stdout
+    );
 }
 
 #[test]
