@@ -19,7 +19,7 @@
 //! - `step instructions_max=… instructions_mean=…`;
 //! - `stack decision_bytes=… saturated=…`.
 //!
-//! tests/mcu.rs runs the same loop on the host, statement for statement, and compares.
+//! tests/mcu/controller.rs runs the same loop on the host, statement for statement, and compares.
 #![no_std]
 #![no_main]
 
