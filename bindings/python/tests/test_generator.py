@@ -57,8 +57,10 @@ def test_run_equals_deg_replay_bit_for_bit(replayed):
     for name, column in out.items():
         np.testing.assert_array_equal(column, series[name][1:], err_msg=name)
     assert out["flags"].dtype == np.uint16
-    assert g.cycles == rows
-    assert len(rows) == 2
+    # The stepping Generator lists the cycles closed so far; `deg replay` of the whole trace
+    # also reports the stretch after its last minimum, as a partial row.
+    assert g.cycles == [r for r in rows if not r["partial"]]
+    assert len(rows) == 3 and rows[-1]["partial"] and len(g.cycles) == 2
 
 
 def test_deg_replay_of_arrays_equals_the_command_line(replayed):
@@ -101,8 +103,14 @@ def test_window_and_cycles_are_in_kj_per_m3():
     c = g.cycles[-1]
     assert (c["cycle"], c["start_s"], c["duration_s"]) == (2, 1.0, 1.0)
     # The window [1, 2] s holds exactly the steps of that cycle.
+    # A cycle's η is on the energy it consumed, ΔE/(E_in + W_mech − ΔU) (docs/model.md §6.6);
+    # the window's is eq. (41).
     for key in deg.METRICS:
-        assert w[key] == pytest.approx(c[key], rel=1e-12, abs=1e-15), key
+        if key != "eta":
+            assert w[key] == pytest.approx(c[key], rel=1e-12, abs=1e-15), key
+    consumed = w["e_in"] + w["w_mech"] - c["delta_u"]
+    assert c["eta"] == pytest.approx(w["delta_e"] / consumed, rel=1e-12)
+    assert w["eta"] == pytest.approx(w["delta_e"] / (w["e_in"] + w["w_mech"]), rel=1e-12)
     assert 0.0 < w["eta"] < 1.0 and w["e_out"] > 0.0
 
 
@@ -153,5 +161,5 @@ def test_replay_on_the_reference_equals_the_command_line(tmp_path, deg_cli):
     cli = json.loads(deg_cli("replay", str(tmp_path / "trace.csv"), "--engine", "reference",
                              "--format", "json"))
     got = deg.replay(stretch, dt_s=DT, battery_v=battery, engine="reference")
-    assert got["cycles"] == cli and len(cli) == 2
+    assert got["cycles"] == cli and len(cli) == 3 and cli[-1]["partial"]
     assert (got["series"]["flags"] == 0).all(), "the reference has no status bits"
