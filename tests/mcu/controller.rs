@@ -1,6 +1,8 @@
 //! The harvesting controller in the loop: the host side is a copy of
 //! firmware/src/bin/controller.rs's loop.
 
+use std::collections::BTreeMap;
+
 use deg_core::{Energies, Flags, Generator, InitialState, Params, HASH_SEED};
 
 use crate::firmware::{image, qemu};
@@ -86,6 +88,72 @@ fn host_controlled_case() -> HostControlled {
     }
 }
 
+/// The figures the image prints that must equal the host's, as (key, MCU, host).
+fn compared(
+    mcu: &BTreeMap<String, String>,
+    out: &str,
+    host: &HostControlled,
+) -> [(&'static str, u64, u64); 7] {
+    let read = |key: &str| get(mcu, key, out);
+    [
+        (
+            "controller.steps",
+            number(read("controller.steps")),
+            host.steps as u64,
+        ),
+        (
+            "controller.cycles",
+            number(read("controller.cycles")),
+            host.cycles as u64,
+        ),
+        (
+            "controller.decisions",
+            number(read("controller.decisions")),
+            host.decisions as u64,
+        ),
+        ("controller.hash", hex(read("controller.hash")), host.hash),
+        (
+            "controller.flags_seen",
+            hex(read("controller.flags_seen")),
+            host.seen.bits() as u64,
+        ),
+        (
+            "energies.e_in_j",
+            hex(read("energies.e_in_j")),
+            host.window.e_in.to_bits() as u64,
+        ),
+        (
+            "energies.e_out_j",
+            hex(read("energies.e_out_j")),
+            host.window.e_out.to_bits() as u64,
+        ),
+    ]
+}
+
+/// Prints the run's figures and the line `scripts/mcu-check` reads; returns the largest and
+/// the mean instructions of a decision.
+fn print_figures(mcu: &BTreeMap<String, String>, out: &str, host: &HostControlled) -> (u64, u64) {
+    let decision_max = number(get(mcu, "decision.instructions_max", out));
+    let decision_mean = number(get(mcu, "decision.instructions_mean", out));
+    let flash = flash_bytes(&image("controller"));
+    let over_baseline = flash.saturating_sub(flash_bytes(&image("baseline")));
+    println!(
+        "MCU controller (VE f32, sea seed 5, {} cycles, {} decisions, {} steps): hash {:#018x} on the MCU and the host; dE {:.4} J",
+        host.cycles, host.decisions, host.steps, host.hash, host.window.delta_e()
+    );
+    println!(
+        "MCU controller: instructions per decision largest {decision_max} (budget {DECISION_BUDGET}, decision {}, {} look-ahead steps at most), mean {decision_mean}; per control step (advance + observe) largest {}, mean {}; decision stack {} B; image flash {flash} B ({over_baseline} B over baseline)",
+        get(mcu, "decision.max_at", out),
+        get(mcu, "decision.lookahead_steps_max", out),
+        get(mcu, "step.instructions_max", out),
+        get(mcu, "step.instructions_mean", out),
+        get(mcu, "stack.decision_bytes", out),
+    );
+    // scripts/mcu-check reads this line.
+    println!("MCU_CONTROLLER_DECISION max={decision_max} mean={decision_mean}");
+    (decision_max, decision_mean)
+}
+
 /// The `controller` image: 300 cycles of a generated sea with the controller choosing the
 /// priming voltage at every boundary, bit-identical to the host (the hash of every applied
 /// voltage, flag, decision and cycle energy; the run's E_in and E_out), a decision within
@@ -100,66 +168,12 @@ fn controller_in_the_loop_is_bit_identical_and_within_budget() {
     assert_eq!(get(&mcu, "calibration.exact", out), "true", "{out}");
     assert_eq!(get(&mcu, "result", out), "pass", "{out}");
     let host = host_controlled_case();
-    let pairs = [
-        (
-            "controller.steps",
-            number(get(&mcu, "controller.steps", out)),
-            host.steps as u64,
-        ),
-        (
-            "controller.cycles",
-            number(get(&mcu, "controller.cycles", out)),
-            host.cycles as u64,
-        ),
-        (
-            "controller.decisions",
-            number(get(&mcu, "controller.decisions", out)),
-            host.decisions as u64,
-        ),
-        (
-            "controller.hash",
-            hex(get(&mcu, "controller.hash", out)),
-            host.hash,
-        ),
-        (
-            "controller.flags_seen",
-            hex(get(&mcu, "controller.flags_seen", out)),
-            host.seen.bits() as u64,
-        ),
-        (
-            "energies.e_in_j",
-            hex(get(&mcu, "energies.e_in_j", out)),
-            host.window.e_in.to_bits() as u64,
-        ),
-        (
-            "energies.e_out_j",
-            hex(get(&mcu, "energies.e_out_j", out)),
-            host.window.e_out.to_bits() as u64,
-        ),
-    ];
-    let mismatches: Vec<String> = pairs
+    let mismatches: Vec<String> = compared(&mcu, out, &host)
         .iter()
         .filter(|(_, m, h)| m != h)
         .map(|(k, m, h)| format!("{k}: MCU {m:#x}, host {h:#x}"))
         .collect();
-    let decision_max = number(get(&mcu, "decision.instructions_max", out));
-    let decision_mean = number(get(&mcu, "decision.instructions_mean", out));
-    let flash = flash_bytes(&image("controller"));
-    let over_baseline = flash.saturating_sub(flash_bytes(&image("baseline")));
-    println!(
-        "MCU controller (VE f32, sea seed 5, {} cycles, {} decisions, {} steps): hash {:#018x} on the MCU and the host; dE {:.4} J",
-        host.cycles, host.decisions, host.steps, host.hash, host.window.delta_e()
-    );
-    println!(
-        "MCU controller: instructions per decision largest {decision_max} (budget {DECISION_BUDGET}, decision {}, {} look-ahead steps at most), mean {decision_mean}; per control step (advance + observe) largest {}, mean {}; decision stack {} B; image flash {flash} B ({over_baseline} B over baseline)",
-        get(&mcu, "decision.max_at", out),
-        get(&mcu, "decision.lookahead_steps_max", out),
-        get(&mcu, "step.instructions_max", out),
-        get(&mcu, "step.instructions_mean", out),
-        get(&mcu, "stack.decision_bytes", out),
-    );
-    // scripts/mcu-check reads this line.
-    println!("MCU_CONTROLLER_DECISION max={decision_max} mean={decision_mean}");
+    let (decision_max, _) = print_figures(&mcu, out, &host);
     assert!(
         mismatches.is_empty(),
         "the MCU and the host differ:\n{}\nMCU output:\n{out}",

@@ -65,6 +65,71 @@ fn mix(mut h: u64, word: u32) -> u64 {
     h
 }
 
+/// The instruction and stack figures of the loop, apart from what the host repeats.
+struct Counts {
+    decision_max: u32,
+    decision_total: u64,
+    decision_max_at: u32,
+    lookahead_max: u32,
+    step_max: u32,
+    step_total: u64,
+    stack: usize,
+    saturated: bool,
+}
+
+impl Counts {
+    const NONE: Counts = Counts {
+        decision_max: 0,
+        decision_total: 0,
+        decision_max_at: 0,
+        lookahead_max: 0,
+        step_max: 0,
+        step_total: 0,
+        stack: 0,
+        saturated: false,
+    };
+
+    /// A decision (the `decisions`-th) that took `observe` instructions.
+    fn decision(&mut self, d: &Decision<f32>, observe: u32, decisions: u32) {
+        self.decision_total += observe as u64;
+        if observe > self.decision_max {
+            (self.decision_max, self.decision_max_at) = (observe, decisions);
+        }
+        self.lookahead_max = self.lookahead_max.max(d.lookahead_steps);
+    }
+
+    /// A control step without a decision that took `instructions`.
+    fn plain_step(&mut self, instructions: u32) {
+        self.step_max = self.step_max.max(instructions);
+        self.step_total += instructions as u64;
+    }
+
+    /// The stack a decision used, read from its mark.
+    fn stack_of(&mut self, mark: StackMark) {
+        self.stack = self.stack.max(mark.used());
+        self.saturated |= mark.used() >= mark.depth();
+    }
+}
+
+/// What the loop leaves: the figures the host compares and the counts it does not.
+struct Run {
+    steps: u32,
+    decisions: u32,
+    hash: u64,
+    seen: Flags,
+    counts: Counts,
+}
+
+impl Run {
+    const START: Run = Run {
+        steps: 0,
+        decisions: 0,
+        hash: HASH_SEED,
+        seen: Flags::NONE,
+        counts: Counts::NONE,
+    };
+}
+
 #[entry]
 fn main() -> ! {
     let core = cortex_m::Peripherals::take().expect("first take");
@@ -89,15 +154,23 @@ fn main() -> ! {
             exit(SETUP_ERROR)
         }
     };
-    let mut hash = HASH_SEED;
-    let mut seen = Flags::NONE;
-    let (mut steps, mut decisions) = (0u32, 0u32);
-    let (mut decision_max, mut decision_total, mut decision_max_at) = (0u32, 0u64, 0u32);
-    let mut lookahead_max = 0u32;
-    let (mut step_max, mut step_total) = (0u32, 0u64);
-    let (mut stack, mut saturated) = (0usize, false);
-    while model.cycles().completed() < CYCLES && steps < MAX_STEPS {
-        let load = control.apply_load(&mut model);
+    let run = run_loop(&counter, &mut sea, &mut model, &mut control);
+    let ok = report(&run, &model) && counter.calibrated();
+    hprintln!("result={}", if ok { "pass" } else { "fail" });
+    exit(if ok { PASS } else { FAIL })
+}
+
+/// The control loop that tests/mcu/controller.rs repeats on the host, statement for
+/// statement, with the counters around `advance` and `observe`.
+fn run_loop(
+    counter: &InstructionCounter,
+    sea: &mut Sea<f32, 16>,
+    model: &mut Generator<f32, 1>,
+    control: &mut Controller<f32, MEMORY>,
+) -> Run {
+    let mut run = Run::START;
+    while model.cycles().completed() < CYCLES && run.steps < MAX_STEPS {
+        let load = control.apply_load(model);
         let battery_v = control.voltage();
         let input = StepInput {
             stretch: sea.advance(),
@@ -114,51 +187,49 @@ fn main() -> ! {
             None
         };
         let t2 = InstructionCounter::now();
-        let decision = observe_once(&mut control, &model, flags);
+        let decision = observe_once(control, model, flags);
         let t3 = InstructionCounter::now();
-        steps += 1;
-        seen |= flags;
-        hash = mix(mix(hash, battery_v.to_bits()), flags.bits() as u32);
-        hash = mix(hash, load.to_bits());
+        run.steps += 1;
+        run.seen |= flags;
+        run.hash = mix(mix(run.hash, battery_v.to_bits()), flags.bits() as u32);
+        run.hash = mix(run.hash, load.to_bits());
         let advance = counter.between(t0, t1);
         let observe = counter.between(t2, t3);
         if let Some(mark) = mark {
-            stack = stack.max(mark.used());
-            saturated |= mark.used() >= mark.depth();
+            run.counts.stack_of(mark);
         }
         match decision {
             Some(d) => {
-                decisions += 1;
-                decision_total += observe as u64;
-                if observe > decision_max {
-                    (decision_max, decision_max_at) = (observe, decisions);
-                }
-                lookahead_max = lookahead_max.max(d.lookahead_steps);
-                hash = mix(mix(hash, d.voltage_v.to_bits()), d.flags.0 as u32);
-                hash = mix(hash, d.lookahead_steps);
+                run.decisions += 1;
+                run.counts.decision(&d, observe, run.decisions);
+                run.hash = mix(mix(run.hash, d.voltage_v.to_bits()), d.flags.0 as u32);
+                run.hash = mix(run.hash, d.lookahead_steps);
             }
-            None => {
-                step_max = step_max.max(advance + observe);
-                step_total += (advance + observe) as u64;
-            }
+            None => run.counts.plain_step(advance + observe),
         }
         if boundary {
             if let Some(c) = model.cycles().last() {
-                hash = mix(
-                    mix(hash, c.energies.e_in.to_bits()),
+                run.hash = mix(
+                    mix(run.hash, c.energies.e_in.to_bits()),
                     c.energies.e_out.to_bits(),
                 );
             }
         }
     }
+    run
+}
+
+/// Prints the records of the crate docs; true when the run closed its cycles on an unsaturated
+/// stack.
+fn report(run: &Run, model: &Generator<f32, 1>) -> bool {
     let cycles = model.cycles().completed();
     hprintln!(
         "controller steps={} cycles={} decisions={} hash={:#018x} flags_seen={:#06x}",
-        steps,
+        run.steps,
         cycles,
-        decisions,
-        hash,
-        seen.bits()
+        run.decisions,
+        run.hash,
+        run.seen.bits()
     );
     let e = model.window();
     hprintln!(
@@ -166,21 +237,20 @@ fn main() -> ! {
         e.e_in.to_bits(),
         e.e_out.to_bits()
     );
-    let plain_steps = (steps - decisions).max(1) as u64;
+    let c = &run.counts;
+    let plain_steps = (run.steps - run.decisions).max(1) as u64;
     hprintln!(
         "decision instructions_max={} instructions_mean={} max_at={} lookahead_steps_max={}",
-        decision_max,
-        decision_total / decisions.max(1) as u64,
-        decision_max_at,
-        lookahead_max
+        c.decision_max,
+        c.decision_total / run.decisions.max(1) as u64,
+        c.decision_max_at,
+        c.lookahead_max
     );
     hprintln!(
         "step instructions_max={} instructions_mean={}",
-        step_max,
-        (step_total + plain_steps / 2) / plain_steps
+        c.step_max,
+        (c.step_total + plain_steps / 2) / plain_steps
     );
-    hprintln!("stack decision_bytes={} saturated={}", stack, saturated);
-    let ok = counter.calibrated() && cycles == CYCLES && !saturated;
-    hprintln!("result={}", if ok { "pass" } else { "fail" });
-    exit(if ok { PASS } else { FAIL })
+    hprintln!("stack decision_bytes={} saturated={}", c.stack, c.saturated);
+    cycles == CYCLES && !c.saturated
 }
