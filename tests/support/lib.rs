@@ -58,3 +58,5 @@ pub fn core_cycle<T: Real, const N: usize>(
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+pub mod ngspice;
