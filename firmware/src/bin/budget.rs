@@ -82,6 +82,118 @@ struct Bin {
     max: u32,
 }
 
+/// What the measuring loop gathers of one model's steps: through `step` (with the
+/// per-iteration bins), through `advance` on the second model, and the painted stack.
+struct Tally {
+    total: u64,
+    max: u32,
+    max_at: u32,
+    max_iterations: u8,
+    iterations_total: u32,
+    seen: Flags,
+    bins: [Bin; BINS],
+    lean_total: u64,
+    lean_max: u32,
+    ok_lean: bool,
+    stack: usize,
+    stack_saturated: bool,
+}
+
+impl Tally {
+    const NONE: Tally = Tally {
+        total: 0,
+        max: 0,
+        max_at: 0,
+        max_iterations: 0,
+        iterations_total: 0,
+        seen: Flags::NONE,
+        bins: [Bin {
+            steps: 0,
+            total: 0,
+            max: 0,
+        }; BINS],
+        lean_total: 0,
+        lean_max: 0,
+        ok_lean: true,
+        stack: 0,
+        stack_saturated: false,
+    };
+
+    /// Step `step` through `step`: `n` instructions, `k` Newton iterations, its flags.
+    fn step(&mut self, step: u32, n: u32, k: u8, flags: Flags) {
+        self.total += n as u64;
+        if n > self.max {
+            self.max = n;
+            self.max_at = step;
+        }
+        self.max_iterations = self.max_iterations.max(k);
+        self.iterations_total += k as u32;
+        self.seen |= flags;
+        let bin = &mut self.bins[(k as usize).min(BINS - 1)];
+        bin.steps += 1;
+        bin.total += n as u64;
+        bin.max = bin.max.max(n);
+    }
+
+    /// The same step through `advance`: `n` instructions, whether its flags were the same.
+    fn lean(&mut self, n: u32, same_flags: bool) {
+        self.lean_total += n as u64;
+        self.lean_max = self.lean_max.max(n);
+        self.ok_lean &= same_flags;
+    }
+
+    /// The stack a block of steps used, read from its mark.
+    fn stack_of(&mut self, mark: StackMark) {
+        let used = mark.used();
+        self.stack = self.stack.max(used);
+        self.stack_saturated |= used >= mark.depth();
+    }
+
+    /// Prints the model's records (crate docs); true when no bad flag was seen, the stack
+    /// was not saturated and `advance` gave `step`'s flags.
+    fn report(&self, name: &str) -> bool {
+        hprintln!(
+            "model={} steps={} instructions_total={} instructions_avg={} instructions_max={} max_at_step={} max_diode_iterations={} diode_iterations_total={} stack_bytes={} stack_saturated={} flags_seen={:#06x}",
+            name,
+            STEPS,
+            self.total,
+            (self.total + STEPS as u64 / 2) / STEPS as u64,
+            self.max,
+            self.max_at,
+            self.max_iterations,
+            self.iterations_total,
+            self.stack,
+            self.stack_saturated,
+            self.seen.bits()
+        );
+        hprintln!(
+            "advance={} steps={} instructions_total={} instructions_avg={} instructions_max={} same_flags={}",
+            name,
+            STEPS,
+            self.lean_total,
+            (self.lean_total + STEPS as u64 / 2) / STEPS as u64,
+            self.lean_max,
+            self.ok_lean
+        );
+        for (k, bin) in self.bins.iter().enumerate() {
+            if bin.steps > 0 {
+                hprintln!(
+                    "model={} diode_iterations={} steps={} instructions_total={} instructions_max={}",
+                    name,
+                    k,
+                    bin.steps,
+                    bin.total,
+                    bin.max
+                );
+            }
+        }
+        let bad = Flags::DIODE_NOT_CONVERGED.bits()
+            | Flags::INPUT_INVALID.bits()
+            | Flags::INPUT_SATURATED.bits();
+        self.seen.bits() & bad == 0 && !self.stack_saturated && self.ok_lean
+    }
+}
+
 fn run<const N: usize>(name: &str, params: Params<f32, N>, counter: &InstructionCounter) -> bool {
     let mut drive = PaperDrive::<f32>::paper(STEPS_PER_CYCLE);
     let mut model: Generator<f32, N> =
@@ -94,19 +206,7 @@ fn run<const N: usize>(name: &str, params: Params<f32, N>, counter: &Instruction
         };
     // The same steps through `advance`, on a second model (bit-identical state).
     let mut lean = model.clone();
-    let mut lean_total: u64 = 0;
-    let mut lean_max: u32 = 0;
-    let mut ok_lean = true;
-    let mut bins = [Bin::default(); BINS];
-    let mut total: u64 = 0;
-    let mut max: u32 = 0;
-    let mut max_at: u32 = 0;
-    let mut max_iterations: u8 = 0;
-    let mut iterations_total: u32 = 0;
-    let mut seen = Flags::NONE;
-
-    let mut stack = 0;
-    let mut stack_saturated = false;
+    let mut tally = Tally::NONE;
     // A cycle's inputs are made first, so that only the steps run on the painted stack (the
     // drive's cosf, with its soft-float f64, has a deeper frame than a step).
     let mut inputs = [StepInput::<f32>::default(); STEPS_PER_CYCLE as usize];
@@ -120,74 +220,22 @@ fn run<const N: usize>(name: &str, params: Params<f32, N>, counter: &Instruction
             let t0 = InstructionCounter::now();
             let out = step_once(&mut model, input);
             let t1 = InstructionCounter::now();
-            let n = counter.between(t0, t1);
-            total += n as u64;
-            if n > max {
-                max = n;
-                max_at = step;
-            }
-            let k = out.diode_iterations;
-            max_iterations = max_iterations.max(k);
-            iterations_total += k as u32;
-            seen |= out.flags;
             let out_flags = out.flags;
-            let bin = &mut bins[(k as usize).min(BINS - 1)];
-            bin.steps += 1;
-            bin.total += n as u64;
-            bin.max = bin.max.max(n);
+            tally.step(
+                step,
+                counter.between(t0, t1),
+                out.diode_iterations,
+                out_flags,
+            );
             let t0 = InstructionCounter::now();
             let flags = advance_once(&mut lean, input);
             let t1 = InstructionCounter::now();
-            let n = counter.between(t0, t1);
-            lean_total += n as u64;
-            lean_max = lean_max.max(n);
-            ok_lean &= flags == out_flags;
+            tally.lean(counter.between(t0, t1), flags == out_flags);
             step += 1;
         }
-        let used = mark.used();
-        stack = stack.max(used);
-        stack_saturated |= used >= mark.depth();
+        tally.stack_of(mark);
     }
-
-    hprintln!(
-        "model={} steps={} instructions_total={} instructions_avg={} instructions_max={} max_at_step={} max_diode_iterations={} diode_iterations_total={} stack_bytes={} stack_saturated={} flags_seen={:#06x}",
-        name,
-        STEPS,
-        total,
-        (total + STEPS as u64 / 2) / STEPS as u64,
-        max,
-        max_at,
-        max_iterations,
-        iterations_total,
-        stack,
-        stack_saturated,
-        seen.bits()
-    );
-    hprintln!(
-        "advance={} steps={} instructions_total={} instructions_avg={} instructions_max={} same_flags={}",
-        name,
-        STEPS,
-        lean_total,
-        (lean_total + STEPS as u64 / 2) / STEPS as u64,
-        lean_max,
-        ok_lean
-    );
-    for (k, bin) in bins.iter().enumerate() {
-        if bin.steps > 0 {
-            hprintln!(
-                "model={} diode_iterations={} steps={} instructions_total={} instructions_max={}",
-                name,
-                k,
-                bin.steps,
-                bin.total,
-                bin.max
-            );
-        }
-    }
-    let bad = Flags::DIODE_NOT_CONVERGED.bits()
-        | Flags::INPUT_INVALID.bits()
-        | Flags::INPUT_SATURATED.bits();
-    seen.bits() & bad == 0 && !stack_saturated && ok_lean
+    tally.report(name)
 }
 
 /// Counts one call of `f(arg)`; `f` goes through `black_box`, so the call is opaque and stays
