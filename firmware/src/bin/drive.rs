@@ -27,7 +27,6 @@ fn main() -> ! {
         hprintln!("error=invalid parameter {}", black_box("field"));
         exit(SETUP_ERROR)
     }
-    let word = || black_box(0u32);
     let mut hash = HASH_SEED;
     let mut seen = Flags::NONE;
     let mut iterations_max: u8 = 0;
@@ -63,6 +62,15 @@ fn main() -> ! {
         iterations_max = iterations_max.max(out.diode_iterations);
         iterations_total += out.diode_iterations as u32;
     }
+    let ok = report(hash, seen, iterations_max, iterations_total);
+    hprintln!("stack_total_bytes={}", stack_used_total());
+    hprintln!("result={}", if ok { "pass" } else { "fail" });
+    exit(if ok { PASS } else { FAIL })
+}
+
+/// The `paper` image's `report` with opaque numbers in place of the model's results.
+fn report(hash: u64, seen: Flags, iterations_max: u8, iterations_total: u32) -> bool {
+    let word = || black_box(0u32);
     let cycles = word();
     hprintln!("hash={:#018x}", hash);
     hprintln!("cycles={}", cycles);
@@ -92,9 +100,7 @@ fn main() -> ! {
     }
     print_energies("window_200_201", &[word(); 8]);
     hprintln!("window_200_201_eta={:#010x}", word());
-    hprintln!("stack_total_bytes={}", stack_used_total());
-    hprintln!("result={}", if ok { "pass" } else { "fail" });
-    exit(if ok { PASS } else { FAIL })
+    ok
 }
 
 #[inline(never)]

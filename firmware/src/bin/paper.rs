@@ -66,6 +66,21 @@ fn main() -> ! {
         iterations_total += out.diode_iterations as u32;
     }
 
+    let ok = report(&model, hash, seen, iterations_max, iterations_total);
+    hprintln!("stack_total_bytes={}", stack_used_total());
+    hprintln!("result={}", if ok { "pass" } else { "fail" });
+    exit(if ok { PASS } else { FAIL })
+}
+
+/// Prints the run's records (the crate docs' lines from `hash` to the window's η); true when
+/// no flag of [`BAD_FLAGS`] was seen and the cycles are the paper's.
+fn report(
+    model: &Generator<f32, 1>,
+    hash: u64,
+    seen: Flags,
+    iterations_max: u8,
+    iterations_total: u32,
+) -> bool {
     let cycles = model.cycles().completed();
     hprintln!("hash={:#018x}", hash);
     hprintln!("cycles={}", cycles);
@@ -79,7 +94,6 @@ fn main() -> ! {
     let mut ok = seen.bits() & BAD_FLAGS.bits() == 0 && cycles == CYCLES_EXPECTED;
     match model.cycles().last() {
         Some(c) => {
-            let e = &c.energies;
             hprintln!(
                 "last_cycle start_s={:#010x} duration_s={:#010x} min_stress_pa={:#010x} stretch_min={:#010x} stretch_max={:#010x}",
                 c.start_s.to_bits(),
@@ -88,7 +102,7 @@ fn main() -> ! {
                 c.stretch_min.to_bits(),
                 c.stretch_max.to_bits()
             );
-            print_energies("last_cycle_energies", e);
+            print_energies("last_cycle_energies", &c.energies);
             hprintln!("last_cycle_eta={:#010x}", c.eta().to_bits());
             ok &= (c.duration_s - 1.0) * (c.duration_s - 1.0) < 1.0e-4;
         }
@@ -100,9 +114,7 @@ fn main() -> ! {
     let window = model.window();
     print_energies("window_200_201", &window);
     hprintln!("window_200_201_eta={:#010x}", window.eta().to_bits());
-    hprintln!("stack_total_bytes={}", stack_used_total());
-    hprintln!("result={}", if ok { "pass" } else { "fail" });
-    exit(if ok { PASS } else { FAIL })
+    ok
 }
 
 #[inline(never)]
