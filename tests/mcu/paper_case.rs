@@ -1,6 +1,8 @@
 //! The paper's case on the MCU and on the host: the host side is a copy of
 //! firmware/src/bin/paper.rs's loop, statement for statement, and must stay so.
 
+use std::collections::BTreeMap;
+
 use deg_core::{Energies, Flags, Generator, InitialState, PaperDrive, Params, HASH_SEED};
 
 use crate::firmware::paper_run;
@@ -71,6 +73,47 @@ fn energy_bits(e: &Energies<f32>) -> [(&'static str, u32); 8] {
     ]
 }
 
+/// Every figure of the image's output that must equal the host's, as (key, MCU, host).
+fn compared(mcu: &BTreeMap<String, String>, out: &str, host: &HostRun) -> Vec<(String, u64, u64)> {
+    let mut pairs = Vec::new();
+    let mut hex_of = |key: String, host_value: u64| {
+        let mcu_value = hex(get(mcu, &key, out));
+        pairs.push((key, mcu_value, host_value));
+    };
+    hex_of("hash".into(), host.hash);
+    hex_of("flags_seen".into(), host.seen.bits() as u64);
+    hex_of("volume_m3".into(), host.volume_bits as u64);
+    let c = &host.last;
+    for (key, bits) in [
+        ("start_s", c.start_s.to_bits()),
+        ("duration_s", c.duration_s.to_bits()),
+        ("min_stress_pa", c.min_stress_pa.to_bits()),
+        ("stretch_min", c.stretch_min.to_bits()),
+        ("stretch_max", c.stretch_max.to_bits()),
+    ] {
+        hex_of(format!("last_cycle.{key}"), bits as u64);
+    }
+    for (key, bits) in energy_bits(&c.energies) {
+        hex_of(format!("last_cycle_energies.{key}"), bits as u64);
+    }
+    hex_of("last_cycle_eta".into(), c.eta().to_bits() as u64);
+    for (key, bits) in energy_bits(&host.window) {
+        hex_of(format!("window_200_201.{key}"), bits as u64);
+    }
+    hex_of(
+        "window_200_201_eta".into(),
+        host.window.eta().to_bits() as u64,
+    );
+    for (key, host_value) in [
+        ("cycles", host.cycles as u64),
+        ("diode_iterations_max", host.iterations_max as u64),
+        ("diode_iterations_total", host.iterations_total as u64),
+    ] {
+        pairs.push((key.into(), number(get(mcu, key, out)), host_value));
+    }
+    pairs
+}
+
 #[test]
 #[ignore = "needs QEMU and the thumbv7em target: run scripts/mcu-check"]
 fn paper_case_is_bit_identical_to_the_host() {
@@ -86,67 +129,11 @@ fn paper_case_is_bit_identical_to_the_host() {
         "MCU paper case (VE f32, 201000 steps): hash {mcu_hash:#018x} on the MCU, {:#018x} on the host",
         host.hash
     );
-    let mut mismatches = Vec::new();
-    let mut check = |what: &str, mcu_value: u64, host_value: u64| {
-        if mcu_value != host_value {
-            mismatches.push(format!("{what}: MCU {mcu_value:#x}, host {host_value:#x}"));
-        }
-    };
-    check("hash", mcu_hash, host.hash);
-    check(
-        "cycles",
-        number(get(&mcu, "cycles", out)),
-        host.cycles as u64,
-    );
-    check(
-        "flags_seen",
-        hex(get(&mcu, "flags_seen", out)),
-        host.seen.bits() as u64,
-    );
-    check(
-        "diode_iterations_max",
-        number(get(&mcu, "diode_iterations_max", out)),
-        host.iterations_max as u64,
-    );
-    check(
-        "diode_iterations_total",
-        number(get(&mcu, "diode_iterations_total", out)),
-        host.iterations_total as u64,
-    );
-    check(
-        "volume_m3",
-        hex(get(&mcu, "volume_m3", out)),
-        host.volume_bits as u64,
-    );
-    let c = &host.last;
-    for (key, bits) in [
-        ("start_s", c.start_s.to_bits()),
-        ("duration_s", c.duration_s.to_bits()),
-        ("min_stress_pa", c.min_stress_pa.to_bits()),
-        ("stretch_min", c.stretch_min.to_bits()),
-        ("stretch_max", c.stretch_max.to_bits()),
-    ] {
-        let k = format!("last_cycle.{key}");
-        check(&k, hex(get(&mcu, &k, out)), bits as u64);
-    }
-    for (key, bits) in energy_bits(&c.energies) {
-        let k = format!("last_cycle_energies.{key}");
-        check(&k, hex(get(&mcu, &k, out)), bits as u64);
-    }
-    check(
-        "last_cycle_eta",
-        hex(get(&mcu, "last_cycle_eta", out)),
-        c.eta().to_bits() as u64,
-    );
-    for (key, bits) in energy_bits(&host.window) {
-        let k = format!("window_200_201.{key}");
-        check(&k, hex(get(&mcu, &k, out)), bits as u64);
-    }
-    check(
-        "window_200_201_eta",
-        hex(get(&mcu, "window_200_201_eta", out)),
-        host.window.eta().to_bits() as u64,
-    );
+    let mismatches: Vec<String> = compared(&mcu, out, &host)
+        .iter()
+        .filter(|(_, m, h)| m != h)
+        .map(|(what, m, h)| format!("{what}: MCU {m:#x}, host {h:#x}"))
+        .collect();
     let w = host
         .window
         .scaled(1.0e-3 / f32::from_bits(host.volume_bits));
