@@ -120,88 +120,138 @@ fn closed_form<T: Real>(a: T, c: T, upper: T) -> Option<DiodeSolution<T>> {
 fn iterate<T: Real>(a: T, b: T, c: T, upper: T, guess: T) -> DiodeSolution<T> {
     let tol = residual_tolerance::<T>();
     let inv_a = T::ONE / a;
-    let mut hi = upper;
-    let mut lo = -T::MAX;
     // Deep in reverse bias the root is c/b to within e^−40: start there and stop at once.
     let mut x = if upper < T::from_f64(-40.0) {
         upper
     } else {
         start(a, b, c, inv_a, upper, guess)
     };
-    let mut best = Iterate {
-        x,
-        iterations: 0,
-        misfit: T::MAX,
-        scale: T::ONE,
-        converged: false,
-        exp_term: T::ZERO,
-    };
-    let mut iteration: u8 = 0;
-    // c/b is an analytic bound, not an evaluated point: a Newton step beyond it may land on it.
-    let mut hi_evaluated = false;
+    let mut bracket = Bracket::below(upper);
     let mut log_form_usable = true;
-    while iteration < MAX_ITERATIONS {
+    let mut iteration: u8 = 0;
+    loop {
         iteration += 1;
-        let headroom = c - b * x;
-        // The log form where the exponential dominates near x. Below x = −30 the exponential
-        // is below 1e-13 of any admissible slope b (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and g would lose
-        // its absolute accuracy (eps·|x|).
-        let log_form = log_form_usable && headroom > b && x > T::from_f64(-30.0);
-        let (right_of_root, step, misfit, scale, exp_term) = if log_form {
-            // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0,
-            // and a·e^x = headroom·e^g ≈ headroom (1 + g); |f|/scale ≈ |g|·headroom/scale.
-            let g = x - (headroom * inv_a).ln();
-            (
-                g > T::ZERO,
-                g * headroom / (headroom + b),
-                g.abs() * headroom,
-                headroom + (b * x).abs() + c.abs(),
-                headroom * (T::ONE + g),
-            )
-        } else {
-            let (e, de) = exp_table::exp_with_derivative(x);
-            let ae = a * e;
-            let f = ae + b * x - c;
-            let scale = ae + (b * x).abs() + c.abs();
-            (f > T::ZERO, f / (a * de + b), f.abs(), scale, ae)
-        };
+        let e = evaluate(a, b, c, inv_a, x, log_form_usable);
         // |f|/scale ≤ tol, multiplied out; scale = 0 (f = 0 at x = 0, c = 0) is converged.
-        let converged = misfit <= tol * scale;
-        best = Iterate {
-            x,
-            iterations: iteration,
-            misfit,
-            scale,
-            converged,
-            exp_term,
-        };
-        if converged {
-            break;
+        let converged = e.misfit <= tol * e.scale;
+        if converged || iteration >= MAX_ITERATIONS {
+            return e.solution(x, iteration, converged);
         }
-        if log_form && step.abs() <= T::from_f64(8.0) * T::EPSILON * x.abs().max(T::ONE) {
+        if e.log_form && e.step.abs() <= T::from_f64(8.0) * T::EPSILON * x.abs().max(T::ONE) {
             // g cannot resolve further (f32 near its precision): finish on f.
             log_form_usable = false;
         }
-        if right_of_root {
-            hi = x;
-            hi_evaluated = true;
-        } else {
-            lo = x;
-        }
-        let mut next = x - step;
-        if next >= hi && !hi_evaluated {
-            next = hi;
-        } else if !(next > lo && next < hi) {
-            next = if lo > -T::MAX {
-                T::from_f64(0.5) * (lo + hi)
-            } else {
-                // No finite lower bound yet: step far left but stay finite.
-                hi - (hi.abs() + T::ONE)
-            };
-        }
-        x = next;
+        x = bracket.next(x, e.right_of_root, e.step);
     }
-    best.solution()
+}
+
+/// One evaluation of the node equation at x: on the log form where the exponential dominates
+/// (and `log_form_usable`), else on f with the tabulated exponential.
+#[inline(always)]
+fn evaluate<T: Real>(a: T, b: T, c: T, inv_a: T, x: T, log_form_usable: bool) -> Evaluation<T> {
+    let headroom = c - b * x;
+    // The log form where the exponential dominates near x. Below x = −30 the exponential
+    // is below 1e-13 of any admissible slope b (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and g would lose
+    // its absolute accuracy (eps·|x|).
+    if log_form_usable && headroom > b && x > T::from_f64(-30.0) {
+        // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0,
+        // and a·e^x = headroom·e^g ≈ headroom (1 + g); |f|/scale ≈ |g|·headroom/scale.
+        let g = x - (headroom * inv_a).ln();
+        Evaluation {
+            log_form: true,
+            right_of_root: g > T::ZERO,
+            step: g * headroom / (headroom + b),
+            misfit: g.abs() * headroom,
+            scale: headroom + (b * x).abs() + c.abs(),
+            exp_term: headroom * (T::ONE + g),
+        }
+    } else {
+        let (e, de) = exp_table::exp_with_derivative(x);
+        let ae = a * e;
+        let f = ae + b * x - c;
+        Evaluation {
+            log_form: false,
+            right_of_root: f > T::ZERO,
+            step: f / (a * de + b),
+            misfit: f.abs(),
+            scale: ae + (b * x).abs() + c.abs(),
+            exp_term: ae,
+        }
+    }
+}
+
+/// What one evaluation gives: the side of the root, the Newton step x − x_next, the residual
+/// as misfit and scale (|f| and the sum of the magnitudes of the terms of f, A) and a·E(x) (A).
+struct Evaluation<T> {
+    log_form: bool,
+    right_of_root: bool,
+    step: T,
+    misfit: T,
+    scale: T,
+    exp_term: T,
+}
+
+impl<T: Real> Evaluation<T> {
+    /// The solution at x with its relative residual misfit/scale (0 where the scale is 0).
+    #[inline(always)]
+    fn solution(&self, x: T, iterations: u8, converged: bool) -> DiodeSolution<T> {
+        DiodeSolution {
+            x,
+            iterations,
+            residual: if self.scale > T::ZERO {
+                self.misfit / self.scale
+            } else {
+                T::ZERO
+            },
+            converged,
+            exp_term: self.exp_term,
+        }
+    }
+}
+
+/// The bracket [lo, hi] around the root known so far; hi starts at the analytic bound c/b,
+/// which is not an evaluated point.
+struct Bracket<T> {
+    lo: T,
+    hi: T,
+    hi_evaluated: bool,
+}
+
+impl<T: Real> Bracket<T> {
+    /// (−MAX, upper].
+    #[inline(always)]
+    fn below(upper: T) -> Self {
+        Self {
+            lo: -T::MAX,
+            hi: upper,
+            hi_evaluated: false,
+        }
+    }
+
+    /// Narrows the bracket by the evaluated x and returns the next iterate: the Newton step
+    /// x − `step` where it stays inside, else the midpoint (or, with no finite lower bound yet,
+    /// a step far left that stays finite). A Newton step beyond the unevaluated c/b lands on it.
+    #[inline(always)]
+    fn next(&mut self, x: T, right_of_root: bool, step: T) -> T {
+        if right_of_root {
+            self.hi = x;
+            self.hi_evaluated = true;
+        } else {
+            self.lo = x;
+        }
+        let next = x - step;
+        if next >= self.hi && !self.hi_evaluated {
+            self.hi
+        } else if !(next > self.lo && next < self.hi) {
+            if self.lo > -T::MAX {
+                T::from_f64(0.5) * (self.lo + self.hi)
+            } else {
+                self.hi - (self.hi.abs() + T::ONE)
+            }
+        } else {
+            next
+        }
+    }
 }
 
 /// Where [`iterate`] starts: the warm start `guess` where it lies left of a closed-form bound
@@ -222,34 +272,5 @@ fn start<T: Real>(a: T, b: T, c: T, inv_a: T, upper: T, guess: T) -> T {
         bound.min((c * inv_a).ln())
     } else {
         bound
-    }
-}
-
-/// The last iterate of [`iterate`], its residual as misfit and scale (|f| and the sum of the
-/// magnitudes of the terms of f, A) until it is reported.
-struct Iterate<T> {
-    x: T,
-    iterations: u8,
-    misfit: T,
-    scale: T,
-    converged: bool,
-    exp_term: T,
-}
-
-impl<T: Real> Iterate<T> {
-    /// The solution with its relative residual misfit/scale (0 where the scale is 0).
-    #[inline]
-    fn solution(&self) -> DiodeSolution<T> {
-        DiodeSolution {
-            x: self.x,
-            iterations: self.iterations,
-            residual: if self.scale > T::ZERO {
-                self.misfit / self.scale
-            } else {
-                T::ZERO
-            },
-            converged: self.converged,
-            exp_term: self.exp_term,
-        }
     }
 }

@@ -11,9 +11,14 @@ Addresses are mapped to source lines, inlined frames included, by llvm-symbolize
 
     cargo build --release --bin profile        # in firmware/
     python3 tools/profile.py                   # in firmware/; ~20 s
+    python3 tools/profile.py --lines           # each instruction to its innermost source line
 
 Counts are instructions (not cycles), averaged per step; their total comes within ~1 % of the
-`budget` image's VE average (which covers all 201 000 steps, not the first 3 000).
+`budget` image's VE average (which covers all 201 000 steps, not the first 3 000). With
+`--lines` every instruction is charged to the innermost source line it was generated from
+(inlined code included, the standard library's operators charged to the line that uses them,
+out-of-line calls to their own lines): the view for reading one stage's arithmetic line by
+line.
 """
 import collections
 import os
@@ -73,7 +78,9 @@ def trace(elf):
             sys.exit("QEMU failed")
 
 
-def charge(elf):
+def charge(elf, by_pc=False):
+    """Instructions per charged address: the step's own address or the call it is under, or
+    (`by_pc`) every executed address itself."""
     calls, lo, hi = disassemble(elf)
     charged = collections.Counter()
     steps = 0
@@ -96,7 +103,7 @@ def charge(elf):
         else:
             if not stack:
                 site = pc
-            charged[site] += 1
+            charged[pc if by_pc else site] += 1
         prev = pc
     return charged, steps
 
@@ -123,12 +130,19 @@ def source_line(loc):
 
 
 def main():
-    elf = sys.argv[1] if len(sys.argv) > 1 else ELF
-    charged, steps = charge(elf)
+    args = [a for a in sys.argv[1:] if a != "--lines"]
+    lines = len(args) < len(sys.argv) - 1
+    elf = args[0] if args else ELF
+    charged, steps = charge(elf, by_pc=lines)
     total = sum(charged.values())
     by_stmt = collections.Counter()
     for addr, frames in symbolize(elf, sorted(charged)):
         key = None
+        if lines:
+            # The innermost frame outside the standard library (operators, comparisons).
+            own = [loc for _, loc in frames if not loc.startswith("/rustc/")] or [frames[0][1]]
+            by_stmt[own[0].rsplit(":", 1)[0]] += charged[addr]
+            continue
         for fn, loc in frames:  # innermost first
             # A statement of the stages (run_stages), else one of step itself.
             if re.search(r"(CycleTracker.*::update|Partial.*::add)(::h[0-9a-f]+)?$", fn) or re.search(r"Generator.*::(account|node_update|run_stages|step)(::h[0-9a-f]+)?$", fn):
