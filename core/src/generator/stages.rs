@@ -50,8 +50,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             && dt_s <= o.dt_max_s
             && stretch >= o.stretch_min
             && stretch <= o.stretch_max
-            && battery_v >= -o.battery_max_v
-            && battery_v <= o.battery_max_v
+            && battery_v.abs() <= o.battery_max_v
         {
             Some(Accepted {
                 h: dt_s,
@@ -166,10 +165,16 @@ impl<T: Real, const N: usize> Generator<T, N> {
             let (f1, df1) = loading.viscous_rate_given_inverse(rate, kin1, old, inv_old);
             let change = h * (f0 + f1) / (T::from_f64(2.0) - h * df1);
             let lo = -T::from_f64(0.5) * old;
-            if change < lo || change > old {
-                *flags |= Flags::VISCOUS_SATURATED;
-            }
-            sum.add(change.clamp_to(lo, old));
+            // One range test on the usual path; NaN takes the clamp (to lo, unflagged).
+            let change = if change >= lo && change <= old {
+                change
+            } else {
+                if change < lo || change > old {
+                    *flags |= Flags::VISCOUS_SATURATED;
+                }
+                change.clamp_to(lo, old)
+            };
+            sum.add(change);
             *new = sum.value();
             *inv_new = T::ONE / *new;
         }
