@@ -116,10 +116,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
         let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
+        let least_stress = s1.min(s2);
         let (extremes, failures) =
-            self.failure_step(&kin0, &kin1, &lv1, &inv_lv1, q_phi, field, s1.min(s2));
+            self.failure_step(&kin0, &kin1, &lv1, &inv_lv1, q_phi, field, least_stress);
         flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
-        flags |= output_flags(&self.params.options, &node, field, s1, s2) | failures;
+        flags |= output_flags(&self.params.options, &node, field, least_stress) | failures;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
         self.latest = Latest {
             battery_v: a.battery,
@@ -342,16 +343,23 @@ impl<T: Real, const N: usize> Generator<T, N> {
             i_diode_a: node.i_diode,
             stress_1_pa: s1,
             stress_2_pa: s2,
-            flags: output_flags(&self.params.options, &node, field, s1, s2) | failures,
+            flags: output_flags(&self.params.options, &node, field, s1.min(s2)) | failures,
             diode_iterations: node.solution.iterations,
             diode_residual: node.solution.residual,
         };
     }
 }
 
-/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING.
+/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING. `least_stress` is
+/// min(S1, S2) (Pa): S1 < w or S2 < w is min(S1, S2) < w for finite stresses, and S2 is NaN
+/// only with S1 (it is S1, or −Q φC/V0 · λ^(1/2), a term of S1), where both tests are false.
 #[inline(always)]
-fn output_flags<T: Real>(o: &crate::Options<T>, node: &Node<T>, field: T, s1: T, s2: T) -> Flags {
+fn output_flags<T: Real>(
+    o: &crate::Options<T>,
+    node: &Node<T>,
+    field: T,
+    least_stress: T,
+) -> Flags {
     let mut flags = Flags::NONE;
     if node.phi_d > T::ZERO {
         flags |= Flags::CONDUCTING;
@@ -359,7 +367,7 @@ fn output_flags<T: Real>(o: &crate::Options<T>, node: &Node<T>, field: T, s1: T,
     if field.abs() > o.field_threshold_v_per_m {
         flags |= Flags::FIELD_HIGH;
     }
-    if s1 < o.wrinkle_stress_pa || s2 < o.wrinkle_stress_pa {
+    if least_stress < o.wrinkle_stress_pa {
         flags |= Flags::WRINKLING;
     }
     flags
