@@ -1,14 +1,15 @@
-//! The electrostrictive permittivity's arctangent carried from step to step (f32 only).
+//! The electrostrictive permittivity's arctangent carried from step to step.
 //!
 //! 1/ε_r(I1) ∝ α0 + α1·atan(x), x = α2 + α3 (I1 − 3) (eq. (32), docs/model.md §4). Between two
 //! steps x moves little, so atan(x1) = atan(x0) + atan(d), d = (x1 − x0)/(1 + x0 x1) (valid for
-//! 1 + x0 x1 > 0), with atan(d) = d (1 − d²/3 + d⁴/5) to within d⁷/7 ≤ 4·10⁻¹² for
-//! |d| ≤ [`INCREMENT_MAX`]: a division and five multiply-adds instead of libm's `atanf`
-//! (≈ 40 Cortex-M4F instructions). Each update rounds once more, so the value is evaluated
-//! exactly every [`REFRESH_STEPS`] steps, after a larger move and where 1 + x0 x1 ≤ 1/2: the
-//! drift stays within 64 roundings of |atan| ≤ π/2, ≤ 6·10⁻⁶ absolute in f32 (≈ 8 roundings,
-//! 10⁻⁶, as a random walk). In f64 the exact `atan` is taken on every step (the series would
-//! not keep f64's accuracy at the largest increments), so f64 results do not depend on this.
+//! 1 + x0 x1 > 0), with atan(d) = d (1 − d²/3 + d⁴/5) to within d⁷/7: a division and five
+//! multiply-adds instead of libm's `atan` (≈ 40 Cortex-M4F instructions for `atanf`, ≈ 50 x86
+//! instructions for the f64 `atan`). The series is used for |d| ≤ [`increment_max`]: 1/32 in
+//! f32 (d⁷/7 ≤ 4·10⁻¹²), 1/256 in f64 (d⁷/7 ≤ 2·10⁻¹⁸, below an ulp of atan's values; the
+//! paper's cycle moves x by ~10⁻³ a step). Each update rounds once more, so the value is
+//! evaluated exactly every [`REFRESH_STEPS`] steps, after a larger move and where
+//! 1 + x0 x1 ≤ 1/2: the drift stays within 64 roundings of |atan| ≤ π/2, ≤ 6·10⁻⁶ absolute in
+//! f32 and ≤ 1.1·10⁻¹⁴ in f64 (as a random walk ≈ 8 roundings: 10⁻⁶ and 2·10⁻¹⁵).
 
 use super::Generator;
 use crate::loading::Kinematics;
@@ -18,8 +19,15 @@ use crate::real::Real;
 /// Steps between exact evaluations (bounds the rounding drift).
 pub(super) const REFRESH_STEPS: u8 = 64;
 
-/// Largest |d| the series is used for.
-pub(super) const INCREMENT_MAX: f64 = 1.0 / 32.0;
+/// Largest |d| the series is used for: 1/32 in f32, 1/256 in f64 (the module docs).
+#[inline(always)]
+pub(super) fn increment_max<T: Real>() -> T {
+    if T::EPSILON.to_f64() > 1.0e-10 {
+        T::from_f64(1.0 / 32.0)
+    } else {
+        T::from_f64(1.0 / 256.0)
+    }
+}
 
 /// atan(x) at the current state's argument x (the argument itself is recomputed from the
 /// state's I1: the C binding's fixed storage has no room for it), and the steps since it was
@@ -41,14 +49,14 @@ impl<T: Real> AtanTrack<T> {
     }
 
     /// atan(`arg`) from atan(`last`), the value at the last argument, by the addition formula
-    /// where that is accurate (f32), else exactly. A NaN argument takes the exact path (NaN, as
+    /// where that is accurate, else exactly. A NaN argument takes the exact path (NaN, as
     /// `atan` gives).
     #[inline(always)]
     pub(super) fn advance(&mut self, last: T, arg: T) -> T {
-        if T::EPSILON.to_f64() > 1.0e-10 && self.age < REFRESH_STEPS {
+        if self.age < REFRESH_STEPS {
             let den = T::ONE + last * arg;
             let d = (arg - last) / den;
-            if den > T::from_f64(0.5) && d.abs() <= T::from_f64(INCREMENT_MAX) {
+            if den > T::from_f64(0.5) && d.abs() <= increment_max::<T>() {
                 let d2 = d * d;
                 let series = d * (T::ONE - d2 * (T::from_f64(1.0 / 3.0) - d2 * T::from_f64(0.2)));
                 self.value += series;
@@ -117,13 +125,27 @@ mod tests {
         assert!(worst > 0.0, "the series path never ran");
     }
 
-    /// f64 takes the exact atan every step.
+    /// In f64 the carried value stays within its drift bound (64 roundings of π/2) of the exact
+    /// atan along the same ramp, takes the series, and is exact at each refresh.
     #[test]
-    fn f64_is_exact() {
-        let mut track = AtanTrack::<f64>::exact(0.3);
-        for k in 1..100 {
-            let x = 0.3 + k as f64 * 1.0e-3;
-            assert_eq!(track.advance(x - 1.0e-3, x), Real::atan(x));
+    fn f64_stays_within_its_drift_bound() {
+        let mut track = AtanTrack::<f64>::exact(-0.7);
+        let mut last = -0.7f64;
+        let mut worst = 0.0f64;
+        let mut carried = 0u32;
+        for k in 1..=20_000u32 {
+            let phase = k as f64 * 2.0e-4 * core::f64::consts::PI;
+            let x = -0.7 + 1.6 * (1.0 - libm::cos(phase));
+            let v = track.advance(last, x);
+            last = x;
+            worst = worst.max((v - libm::atan(x)).abs());
+            if track.age == 0 {
+                assert_eq!(v, Real::atan(x));
+            } else {
+                carried += 1;
+            }
         }
+        assert!(worst <= 64.0 * f64::EPSILON, "drift {worst:e}");
+        assert!(carried > 15_000, "the series path ran on {carried} steps");
     }
 }
