@@ -128,11 +128,10 @@ fn iterate<T: Real>(a: T, b: T, c: T, upper: T, guess: T) -> DiodeSolution<T> {
     };
     let mut bracket = Bracket::below(upper);
     let mut log_form_usable = true;
-    // The first evaluation has no logarithm to carry from; it is kept out of the loop so that
-    // its own logarithm does not share registers with the carried one's series.
-    let mut e = evaluate(a, b, c, inv_a, x, true, &LogCarry::none());
-    let mut iteration: u8 = 1;
+    let mut iteration: u8 = 0;
     loop {
+        iteration += 1;
+        let e = evaluate(a, b, c, inv_a, x, log_form_usable);
         // |f|/scale ≤ tol, multiplied out; scale = 0 (f = 0 at x = 0, c = 0) is converged.
         let converged = e.misfit <= tol * e.scale;
         if converged || iteration >= MAX_ITERATIONS {
@@ -142,26 +141,14 @@ fn iterate<T: Real>(a: T, b: T, c: T, upper: T, guess: T) -> DiodeSolution<T> {
             // g cannot resolve further (f32 near its precision): finish on f.
             log_form_usable = false;
         }
-        let carry = LogCarry::after(&e, x);
         x = bracket.next(x, e.right_of_root, e.step);
-        iteration += 1;
-        e = evaluate(a, b, c, inv_a, x, log_form_usable, &carry);
     }
 }
 
 /// One evaluation of the node equation at x: on the log form where the exponential dominates
-/// (and `log_form_usable`), else on f with the tabulated exponential; the log form's logarithm
-/// from the last iterate's where that is near ([`LogCarry::log_at`]).
+/// (and `log_form_usable`), else on f with the tabulated exponential.
 #[inline(always)]
-fn evaluate<T: Real>(
-    a: T,
-    b: T,
-    c: T,
-    inv_a: T,
-    x: T,
-    log_form_usable: bool,
-    carry: &LogCarry<T>,
-) -> Evaluation<T> {
+fn evaluate<T: Real>(a: T, b: T, c: T, inv_a: T, x: T, log_form_usable: bool) -> Evaluation<T> {
     let headroom = c - b * x;
     // The log form where the exponential dominates near x. Below x = −30 the exponential
     // is below 1e-13 of any admissible slope b (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and g would lose
@@ -169,15 +156,9 @@ fn evaluate<T: Real>(
     if log_form_usable && headroom > b && x > T::from_f64(-30.0) {
         // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0,
         // and a·e^x = headroom·e^g ≈ headroom (1 + g); |f|/scale ≈ |g|·headroom/scale.
-        let log = match carry.log_at(b, x) {
-            Some(log) => log,
-            None => (headroom * inv_a).ln(),
-        };
-        let g = x - log;
+        let g = x - (headroom * inv_a).ln();
         Evaluation {
             log_form: true,
-            headroom,
-            log,
             right_of_root: g > T::ZERO,
             step: g * headroom / (headroom + b),
             misfit: g.abs() * headroom,
@@ -190,8 +171,6 @@ fn evaluate<T: Real>(
         let f = ae + b * x - c;
         Evaluation {
             log_form: false,
-            headroom,
-            log: T::ZERO,
             right_of_root: f > T::ZERO,
             step: f / (a * de + b),
             misfit: f.abs(),
@@ -202,12 +181,9 @@ fn evaluate<T: Real>(
 }
 
 /// What one evaluation gives: the side of the root, the Newton step x − x_next, the residual
-/// as misfit and scale (|f| and the sum of the magnitudes of the terms of f, A) and a·E(x) (A);
-/// the headroom c − b·x (A) and, on the log form, ln(headroom/a).
+/// as misfit and scale (|f| and the sum of the magnitudes of the terms of f, A) and a·E(x) (A).
 struct Evaluation<T> {
     log_form: bool,
-    headroom: T,
-    log: T,
     right_of_root: bool,
     step: T,
     misfit: T,
@@ -230,81 +206,6 @@ impl<T: Real> Evaluation<T> {
             converged,
             exp_term: self.exp_term,
         }
-    }
-}
-
-/// ln(h/a) at the last iterate x0 of the log form, with 1/h, h = c − b·x0 (A): at the next
-/// iterate x the headroom is h + b (x0 − x) exactly, so
-/// ln((c − b·x)/a) = ln(h/a) + ln(1 + u), u = b (x0 − x)/h,
-/// and near the root, where Newton's steps are small, ln(1 + u) is a short series instead of a
-/// logarithm (≈ 10 instructions instead of ≈ 55 on the Cortex-M4F). Its truncation is below
-/// an ulp of ln(h/a) for |u| ≤ [`ln_1p_bound`]; farther, the logarithm is evaluated.
-struct LogCarry<T> {
-    x: T,
-    log: T,
-    inv_headroom: T,
-    valid: bool,
-}
-
-impl<T: Real> LogCarry<T> {
-    /// No logarithm known yet.
-    #[inline(always)]
-    fn none() -> Self {
-        Self {
-            x: T::ZERO,
-            log: T::ZERO,
-            inv_headroom: T::ZERO,
-            valid: false,
-        }
-    }
-
-    /// What the evaluation `e` at x leaves for the next one (nothing off the log form).
-    #[inline(always)]
-    fn after(e: &Evaluation<T>, x: T) -> Self {
-        if e.log_form {
-            Self {
-                x,
-                log: e.log,
-                inv_headroom: T::ONE / e.headroom,
-                valid: true,
-            }
-        } else {
-            Self::none()
-        }
-    }
-
-    /// ln((c − b·x)/a) from the carried logarithm, if x is near enough the last iterate.
-    #[inline(always)]
-    fn log_at(&self, b: T, x: T) -> Option<T> {
-        let u = b * (self.x - x) * self.inv_headroom;
-        if self.valid && u.abs() <= ln_1p_bound::<T>() {
-            Some(self.log + ln_1p_small(u))
-        } else {
-            None
-        }
-    }
-}
-
-/// The |u| up to which [`ln_1p_small`] is within an ulp of a logarithm of magnitude ≥ 1:
-/// 2⁻⁵ in f32 (truncation u⁵/5 ≤ 6e-9), 2⁻⁷ in f64 (u⁸/8 ≤ 1.4e-18).
-#[inline(always)]
-fn ln_1p_bound<T: Real>() -> T {
-    if T::EPSILON.to_f64() < 1.0e-10 {
-        T::from_f64(1.0 / 128.0)
-    } else {
-        T::from_f64(1.0 / 32.0)
-    }
-}
-
-/// ln(1 + u) = u − u²/2 + u³/3 − … for |u| ≤ [`ln_1p_bound`]: to u⁴ in f32, to u⁷ in f64.
-#[inline(always)]
-fn ln_1p_small<T: Real>(u: T) -> T {
-    let t = |k: f64| T::from_f64(1.0 / k);
-    if T::EPSILON.to_f64() < 1.0e-10 {
-        let tail = t(4.0) - u * (t(5.0) - u * (t(6.0) - u * t(7.0)));
-        u * (T::ONE - u * (t(2.0) - u * (t(3.0) - u * tail)))
-    } else {
-        u * (T::ONE - u * (t(2.0) - u * (t(3.0) - u * t(4.0))))
     }
 }
 
