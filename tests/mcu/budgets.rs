@@ -5,13 +5,12 @@ use crate::records::{get, line_with, number};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
-/// start from its closed-form bounds and VE's carried arctangent (`budget` image: HYP
-/// 582.4 / 1055, VC 695.2 / 1187, VE 748.8 / 1233; BENCHMARKS.md has the figures before) plus
-/// 3 % on the average and 5 % on the largest step, rounded up, where that is below the
-/// previous budget (HYP's and VC's averages, 580.0 and 692.9 before, keep theirs). They guard
+/// start from its closed-form bounds, VE's carried arctangent and the single range tests
+/// (`budget` image: HYP 574.1 / 1045, VC 679.6 / 1164, VE 732.0 / 1209; BENCHMARKS.md has the
+/// figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 598, 1108), ("VC", 714, 1247), ("VE", 772, 1295)];
+    [("HYP", 592, 1098), ("VC", 701, 1223), ("VE", 754, 1270)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
