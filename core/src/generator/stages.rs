@@ -4,15 +4,13 @@
 
 use super::accounting::powers_of;
 use super::node::Node;
-use super::{Generator, Latest};
+use super::{Generator, InitialState, Latest};
 use crate::flags::Flags;
 use crate::loading::Kinematics;
 use crate::output::StepInput;
 use crate::params::StressForm;
 use crate::permittivity::VACUUM_PERMITTIVITY;
 use crate::real::Real;
-
-use super::InitialState;
 
 /// A step's inputs after the range checks: the step length h (s), the end stretch λ1 and the
 /// end battery voltage φo1 (V), and the flags the checks raised.
@@ -137,8 +135,9 @@ impl<T: Real, const N: usize> Generator<T, N> {
     }
 
     /// Stage 1: λv1 = λv0 + h (f(λ0, λv0) + f(λ1, λv0)) / (2 − h ∂f/∂λv(λ1, λv0)) per branch,
-    /// the change limited to [−λv0/2, λv0] (flagged). f(λ0, λv0) = k λv0² F0 from the force
-    /// the last step stored ([`crate::Loading::flow_per_force`]). Returns λv1 and 1/λv1.
+    /// the change limited to [−λv0/2, λv0] (flagged; one range test on the usual path, NaN
+    /// clamped to −λv0/2 unflagged). f(λ0, λv0) = k λv0² F0 from the force the last step stored
+    /// ([`crate::Loading::flow_per_force`]). Returns λv1 and 1/λv1.
     #[inline(always)]
     fn viscous_update(
         &mut self,
@@ -166,7 +165,6 @@ impl<T: Real, const N: usize> Generator<T, N> {
             let (f1, df1) = loading.viscous_rate_given_inverse(rate, kin1, old, inv_old);
             let change = h * (f0 + f1) / (T::from_f64(2.0) - h * df1);
             let lo = -T::from_f64(0.5) * old;
-            // One range test on the usual path; NaN takes the clamp (to lo, unflagged).
             let change = if change >= lo && change <= old {
                 change
             } else {
@@ -350,9 +348,8 @@ impl<T: Real, const N: usize> Generator<T, N> {
     }
 }
 
-/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING. `least_stress` is
-/// min(S1, S2) (Pa): S1 < w or S2 < w is min(S1, S2) < w for finite stresses, and S2 is NaN
-/// only with S1 (it is S1, or −Q φC/V0 · λ^(1/2), a term of S1), where both tests are false.
+/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING; `least_stress` = min(S1, S2)
+/// in Pa (S2 is S1 or a term of it, so it is NaN only with S1, where both tests are false).
 #[inline(always)]
 fn output_flags<T: Real>(
     o: &crate::Options<T>,
