@@ -4,15 +4,13 @@
 
 use super::accounting::powers_of;
 use super::node::Node;
-use super::{Generator, Latest};
+use super::{Generator, InitialState, Latest};
 use crate::flags::Flags;
 use crate::loading::Kinematics;
 use crate::output::StepInput;
 use crate::params::StressForm;
 use crate::permittivity::VACUUM_PERMITTIVITY;
 use crate::real::Real;
-
-use super::InitialState;
 
 /// A step's inputs after the range checks: the step length h (s), the end stretch λ1 and the
 /// end battery voltage φo1 (V), and the flags the checks raised.
@@ -50,8 +48,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             && dt_s <= o.dt_max_s
             && stretch >= o.stretch_min
             && stretch <= o.stretch_max
-            && battery_v >= -o.battery_max_v
-            && battery_v <= o.battery_max_v
+            && battery_v.abs() <= o.battery_max_v
         {
             Some(Accepted {
                 h: dt_s,
@@ -117,10 +114,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
         let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
+        let least_stress = s1.min(s2);
         let (extremes, failures) =
-            self.failure_step(&kin0, &kin1, &lv1, &inv_lv1, q_phi, field, s1.min(s2));
+            self.failure_step(&kin0, &kin1, &lv1, &inv_lv1, q_phi, field, least_stress);
         flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
-        flags |= output_flags(&self.params.options, &node, field, s1, s2) | failures;
+        flags |= output_flags(&self.params.options, &node, field, least_stress) | failures;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
         self.latest = Latest {
             battery_v: a.battery,
@@ -137,8 +135,9 @@ impl<T: Real, const N: usize> Generator<T, N> {
     }
 
     /// Stage 1: λv1 = λv0 + h (f(λ0, λv0) + f(λ1, λv0)) / (2 − h ∂f/∂λv(λ1, λv0)) per branch,
-    /// the change limited to [−λv0/2, λv0] (flagged). f(λ0, λv0) = k λv0² F0 from the force
-    /// the last step stored ([`crate::Loading::flow_per_force`]). Returns λv1 and 1/λv1.
+    /// the change limited to [−λv0/2, λv0] (flagged; one range test on the usual path, NaN
+    /// clamped to −λv0/2 unflagged). f(λ0, λv0) = k λv0² F0 from the force the last step stored
+    /// ([`crate::Loading::flow_per_force`]). Returns λv1 and 1/λv1.
     #[inline(always)]
     fn viscous_update(
         &mut self,
@@ -166,10 +165,15 @@ impl<T: Real, const N: usize> Generator<T, N> {
             let (f1, df1) = loading.viscous_rate_given_inverse(rate, kin1, old, inv_old);
             let change = h * (f0 + f1) / (T::from_f64(2.0) - h * df1);
             let lo = -T::from_f64(0.5) * old;
-            if change < lo || change > old {
-                *flags |= Flags::VISCOUS_SATURATED;
-            }
-            sum.add(change.clamp_to(lo, old));
+            let change = if change >= lo && change <= old {
+                change
+            } else {
+                if change < lo || change > old {
+                    *flags |= Flags::VISCOUS_SATURATED;
+                }
+                change.clamp_to(lo, old)
+            };
+            sum.add(change);
             *new = sum.value();
             *inv_new = T::ONE / *new;
         }
@@ -337,16 +341,22 @@ impl<T: Real, const N: usize> Generator<T, N> {
             i_diode_a: node.i_diode,
             stress_1_pa: s1,
             stress_2_pa: s2,
-            flags: output_flags(&self.params.options, &node, field, s1, s2) | failures,
+            flags: output_flags(&self.params.options, &node, field, s1.min(s2)) | failures,
             diode_iterations: node.solution.iterations,
             diode_residual: node.solution.residual,
         };
     }
 }
 
-/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING.
+/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING; `least_stress` = min(S1, S2)
+/// in Pa (S2 is S1 or a term of it, so it is NaN only with S1, where both tests are false).
 #[inline(always)]
-fn output_flags<T: Real>(o: &crate::Options<T>, node: &Node<T>, field: T, s1: T, s2: T) -> Flags {
+fn output_flags<T: Real>(
+    o: &crate::Options<T>,
+    node: &Node<T>,
+    field: T,
+    least_stress: T,
+) -> Flags {
     let mut flags = Flags::NONE;
     if node.phi_d > T::ZERO {
         flags |= Flags::CONDUCTING;
@@ -354,7 +364,7 @@ fn output_flags<T: Real>(o: &crate::Options<T>, node: &Node<T>, field: T, s1: T,
     if field.abs() > o.field_threshold_v_per_m {
         flags |= Flags::FIELD_HIGH;
     }
-    if s1 < o.wrinkle_stress_pa || s2 < o.wrinkle_stress_pa {
+    if least_stress < o.wrinkle_stress_pa {
         flags |= Flags::WRINKLING;
     }
     flags
