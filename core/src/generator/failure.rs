@@ -13,6 +13,10 @@ use crate::params::Params;
 use crate::real::Real;
 use crate::stability;
 
+use super::node::Node;
+use crate::loading::Loading;
+use crate::params::StressForm;
+
 /// The step's leakage, i_Ri = G φC1 + i0 (G in S, i0 in A), and Rs·G: ohmic G = 1/Ri, i0 = 0.
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct Leak<T> {
@@ -90,34 +94,107 @@ impl<T: Real, const N: usize> Generator<T, N> {
     }
 
     /// Stage 4's failure work at the step's end: |E|/E_B with 1/E_B carried by
-    /// [`Generator::breakdown_update`], k_el/k_mech of [`crate::stability`], the flags
-    /// BREAKDOWN, UNSTABLE and RUPTURE (TENSION_LOST is WRINKLING, set with the stresses), and
-    /// the values the cycle's extremes take. `q_phi` is Q φC/V0 (J/m³), `field` the true field
-    /// (V/m), `min_stress` min(S1, S2) (Pa).
+    /// [`Generator::breakdown_update`], k_el/k_mech of [`crate::stability`] in the form of
+    /// [`Generator::instability_from_stress`], the state flags of [`Generator::state_flags`]
+    /// and the values the cycle's extremes take. `q_phi` is Q φC/V0 (J/m³), `field` the true
+    /// field (V/m), `s1`, `s2` the in-plane stresses (Pa).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(super) fn failure_step(
         &mut self,
         kin0: &Kinematics<T>,
         kin1: &Kinematics<T>,
-        lv1: &[T; N],
-        inv_lv1: &[T; N],
+        (lv1, inv_lv1): (&[T; N], &[T; N]),
+        node: &Node<T>,
         q_phi: T,
         field: T,
-        min_stress: T,
+        (s1, s2): (T, T),
     ) -> (StepExtremes<T>, Flags) {
         let field = field.abs();
         let field_ratio = field * self.breakdown_update(kin0, kin1);
-        let instability = self.instability_at(kin1, lv1, inv_lv1, q_phi);
+        let instability = self.instability_from_stress(kin1, lv1, inv_lv1, q_phi, s1);
         self.instability = instability;
-        let flags = self.failure_flags(kin1.stretch, field_ratio, instability);
         let extremes = StepExtremes {
-            min_stress_pa: min_stress,
+            min_stress_pa: s1.min(s2),
             field_v_per_m: field,
             field_ratio,
             instability,
         };
+        let flags = self.state_flags(
+            node.phi_d,
+            field,
+            field_ratio,
+            instability,
+            kin1.stretch,
+            s1,
+            s2,
+        );
         (extremes, flags)
+    }
+
+    /// The state flags of a step's end: CONDUCTING (φD > 0) and FIELD_HIGH (|E| above the
+    /// threshold), which the paper's runs raise on many steps, directly; the failure modes
+    /// (WRINKLING = TENSION_LOST, BREAKDOWN, UNSTABLE, RUPTURE) by one chain of comparisons
+    /// that is true inside every limit, and by [`Generator::limit_flags`] out of line only
+    /// where it is not (the same comparisons, so a flag still fires on the step that crosses).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(super) fn state_flags(
+        &self,
+        phi_d: T,
+        field: T,
+        field_ratio: T,
+        instability: T,
+        stretch: T,
+        s1: T,
+        s2: T,
+    ) -> Flags {
+        let o = &self.params.options;
+        let mut flags = Flags::NONE;
+        if phi_d > T::ZERO {
+            flags |= Flags::CONDUCTING;
+        }
+        if field > o.field_threshold_v_per_m {
+            flags |= Flags::FIELD_HIGH;
+        }
+        // NaN fails every comparison, so it takes the slow path too.
+        if !(field_ratio < T::ONE
+            && instability < T::ONE
+            && stretch < self.limits.rupture_stretch
+            && s1 >= o.wrinkle_stress_pa
+            && s2 >= o.wrinkle_stress_pa)
+        {
+            flags |= self.limit_flags(&StateValues {
+                field_ratio,
+                instability,
+                stretch,
+                s1,
+                s2,
+            });
+        }
+        flags
+    }
+
+    /// WRINKLING (S1 or S2 below the wrinkle stress), BREAKDOWN (|E|/E_B ≥ 1), UNSTABLE
+    /// (k_el/k_mech ≥ 1) and RUPTURE (λ ≥ λ_R).
+    #[cold]
+    #[inline(never)]
+    fn limit_flags(&self, v: &StateValues<T>) -> Flags {
+        let o = &self.params.options;
+        let mut f = Flags::NONE;
+        if v.s1 < o.wrinkle_stress_pa || v.s2 < o.wrinkle_stress_pa {
+            f |= Flags::WRINKLING;
+        }
+        if v.field_ratio >= T::ONE {
+            f |= Flags::BREAKDOWN;
+        }
+        if v.instability >= T::ONE {
+            f |= Flags::UNSTABLE;
+        }
+        if v.stretch >= self.limits.rupture_stretch {
+            f |= Flags::RUPTURE;
+        }
+        f
     }
 
     /// 1/E_B at the step's end stretch, updated from the last step's by the binomial series of
@@ -149,7 +226,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// at the onset of pull-in. k_el comes from the charge the step already has
     /// ([`stability::electrical_tangent_from_charge`]: 3 Q φC/(V0 λ²)), which needs neither
     /// ε_r(I1) nor a division.
-    #[inline(always)]
+    #[inline(never)]
     pub(super) fn instability_at(
         &self,
         kin: &Kinematics<T>,
@@ -166,20 +243,40 @@ impl<T: Real, const N: usize> Generator<T, N> {
         k_el / k_mech
     }
 
-    /// BREAKDOWN (|E|/E_B ≥ 1), UNSTABLE (k_el/k_mech ≥ 1) and RUPTURE (λ ≥ λ_R).
+    /// k_el/k_mech of [`Generator::instability_at`] from the step's S1 (Pa): with the
+    /// equibiaxial stresses of docs/model.md §5, S_mech = μ(λ − λ⁻⁵) + Σ βμ(λ/λv² − λv⁴/λ⁵) and
+    /// k_mech of [`crate::stability`], λ² k_mech = λ S_mech + 6λ⁻⁴(μ + Σ βμ λv⁴), and with
+    /// S1 = S_mech − Q φC/(V0 λ), λ² k_el = 3 Q φC/V0, so
+    ///
+    /// k_el/k_mech = 3 q / (λ S1 + q + 6λ⁻⁴(μ + Σ βμ λv⁴)), q = Q φC/V0 (J/m³):
+    ///
+    /// equal in exact arithmetic, in eleven operations (no 1/λv², no λ⁻⁶). 0 uniaxial (k_el = 0).
+    /// The consistent stress form's S1 holds the electrostriction term too, so it keeps the
+    /// tangent form.
     #[inline(always)]
-    pub(super) fn failure_flags(&self, stretch: T, field_ratio: T, instability: T) -> Flags {
-        let mut f = Flags::NONE;
-        if field_ratio >= T::ONE {
-            f |= Flags::BREAKDOWN;
+    fn instability_from_stress(
+        &self,
+        kin: &Kinematics<T>,
+        lv: &[T; N],
+        inv_lv: &[T; N],
+        q_phi: T,
+        s1: T,
+    ) -> T {
+        if self.params.options.stress_form == StressForm::Consistent {
+            return self.instability_at(kin, lv, inv_lv, q_phi);
         }
-        if instability >= T::ONE {
-            f |= Flags::UNSTABLE;
+        match self.params.loading {
+            Loading::Uniaxial => T::ZERO,
+            Loading::Equibiaxial => {
+                let mut relaxed = self.params.material.shear_modulus_pa;
+                for (&bm, &l) in self.derived.beta_mu.iter().zip(lv.iter()) {
+                    let l2 = l * l;
+                    relaxed += bm * (l2 * l2);
+                }
+                let tangent = kin.stretch * s1 + q_phi + T::from_f64(6.0) * kin.inv_pow * relaxed;
+                T::from_f64(3.0) * q_phi / tangent
+            }
         }
-        if stretch >= self.limits.rupture_stretch {
-            f |= Flags::RUPTURE;
-        }
-        f
     }
 
     /// The margins of the last step's end state to each failure mode (docs/model.md §13),
@@ -209,4 +306,17 @@ impl<T: Real, const N: usize> Generator<T, N> {
             stretch_ratio: self.kin.stretch / self.limits.rupture_stretch,
         }
     }
+}
+
+/// The step's end-state values the failure flags are set from.
+struct StateValues<T> {
+    /// |E|/E_B.
+    field_ratio: T,
+    /// k_el/k_mech.
+    instability: T,
+    /// λ.
+    stretch: T,
+    /// S1 and S2, Pa.
+    s1: T,
+    s2: T,
 }

@@ -117,10 +117,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
         let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
-        let (extremes, failures) =
-            self.failure_step(&kin0, &kin1, &lv1, &inv_lv1, q_phi, field, s1.min(s2));
+        let viscous = (&lv1, &inv_lv1);
+        let (extremes, state) =
+            self.failure_step(&kin0, &kin1, viscous, &node, q_phi, field, (s1, s2));
         flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
-        flags |= output_flags(&self.params.options, &node, field, s1, s2) | failures;
+        flags |= state;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
         self.latest = Latest {
             battery_v: a.battery,
@@ -328,8 +329,16 @@ impl<T: Real, const N: usize> Generator<T, N> {
         self.powers = powers_of(&node, battery, self.params.circuit.rs_ohm);
         let field = self.field(&node, &kin);
         self.instability = self.instability_at(&kin, &lv, &inv_lv, q_phi);
-        let ratio = field.abs() * self.inv_strength;
-        let failures = self.failure_flags(kin.stretch, ratio, self.instability);
+        let (ratio, unstable) = (field.abs() * self.inv_strength, self.instability);
+        let flags = self.state_flags(
+            node.phi_d,
+            field.abs(),
+            ratio,
+            unstable,
+            kin.stretch,
+            s1,
+            s2,
+        );
         self.latest = Latest {
             battery_v: battery,
             phi_d_v: node.phi_d,
@@ -337,27 +346,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
             i_diode_a: node.i_diode,
             stress_1_pa: s1,
             stress_2_pa: s2,
-            flags: output_flags(&self.params.options, &node, field, s1, s2) | failures,
+            flags,
             diode_iterations: node.solution.iterations,
             diode_residual: node.solution.residual,
         };
     }
-}
-
-/// The state flags of an output: CONDUCTING, FIELD_HIGH, WRINKLING.
-#[inline(always)]
-fn output_flags<T: Real>(o: &crate::Options<T>, node: &Node<T>, field: T, s1: T, s2: T) -> Flags {
-    let mut flags = Flags::NONE;
-    if node.phi_d > T::ZERO {
-        flags |= Flags::CONDUCTING;
-    }
-    if field.abs() > o.field_threshold_v_per_m {
-        flags |= Flags::FIELD_HIGH;
-    }
-    if s1 < o.wrinkle_stress_pa || s2 < o.wrinkle_stress_pa {
-        flags |= Flags::WRINKLING;
-    }
-    flags
 }
 
 /// Weights of the variable-step BDF2 formula Q1 = Q0 + w (Q0 − Q−1) + b h Q̇1, for step ratio
