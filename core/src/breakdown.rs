@@ -121,6 +121,12 @@ impl<T: Real> Breakdown<T> {
     }
 }
 
+/// ln λ for λ > 0, the first half of [`BreakdownStrength::at`] (libm's logarithm).
+#[inline(never)]
+pub fn log_stretch<T: Real>(stretch: T) -> T {
+    stretch.ln()
+}
+
 /// x^p = e^(p ln x) for x > 0, with the tabulated exponential of docs/model.md §9 (≤ 3e-7
 /// relative in f32, 1e-9 in f64). One copy, off the step's path: the breakdown law's powers
 /// are evaluated at construction and at the step's occasional refresh of 1/E_B.
@@ -166,10 +172,18 @@ impl<T: Real> BreakdownStrength<T> {
     /// the tabulated one (docs/model.md §9) (≤ 3e-7 relative in f32, 1e-9 in f64).
     #[inline]
     pub fn at(&self, stretch: T) -> T {
+        self.at_log(log_stretch(stretch))
+    }
+
+    /// E_B in V/m at ln λ = `log_stretch` ([`log_stretch`]): c · exp(p ln λ), the second half
+    /// of [`BreakdownStrength::at`], so that the step can take the logarithm and the
+    /// exponential on two steps (the same operations: `at(λ) == at_log(log_stretch(λ))`).
+    #[inline(never)]
+    pub fn at_log(&self, log_stretch: T) -> T {
         if self.exponent == T::ZERO {
             self.coefficient_v_per_m
         } else {
-            self.coefficient_v_per_m * power(stretch, self.exponent)
+            self.coefficient_v_per_m * crate::exp_table::exp(self.exponent * log_stretch)
         }
     }
 

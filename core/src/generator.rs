@@ -154,6 +154,8 @@ pub struct Generator<T, const N: usize> {
     inv_strength: T,
     /// Steps since 1/E_B was last evaluated exactly.
     strength_age: u16,
+    /// ln λ of the step that began the exact evaluation of 1/E_B (see `failure`).
+    strength_log: T,
     /// k_el/k_mech at the current state (the stability margin is 1 − this).
     instability: T,
     /// atan of the electrostrictive permittivity's argument at the current state.
@@ -221,6 +223,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             leak: failure::Leak::ohmic(&params),
             inv_strength: T::ZERO,
             strength_age: 0,
+            strength_log: T::ZERO,
             instability: T::ZERO,
             permittivity_atan: permittivity_track::AtanTrack::default(),
         };

@@ -3,7 +3,7 @@
 //! cycle's extremes take from the step.
 
 use super::Generator;
-use crate::breakdown::{INCREMENT_MAX, REFRESH_STEPS};
+use crate::breakdown::{log_stretch, INCREMENT_MAX, REFRESH_STEPS};
 use crate::cycle::StepExtremes;
 use crate::flags::Flags;
 use crate::leakage::LeakageLaw;
@@ -200,8 +200,9 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// 1/E_B at the step's end stretch, updated from the last step's by the binomial series of
     /// [`crate::breakdown::BreakdownStrength::inverse_ratio`] (a few multiplications instead of
     /// a logarithm and an exponential); evaluated exactly every
-    /// [`crate::breakdown::REFRESH_STEPS`] steps and after any stretch change beyond
-    /// [`crate::breakdown::INCREMENT_MAX`], so the error stays below 1e-4 relative.
+    /// [`crate::breakdown::REFRESH_STEPS`] steps (see [`Generator::refresh_strength_step`]) and
+    /// after any stretch change beyond [`crate::breakdown::INCREMENT_MAX`], so the error stays
+    /// below 1e-4 relative.
     #[inline(always)]
     fn breakdown_update(&mut self, kin0: &Kinematics<T>, kin1: &Kinematics<T>) -> T {
         let r = (kin1.stretch - kin0.stretch) * kin0.inv_stretch;
@@ -209,9 +210,32 @@ impl<T: Real, const N: usize> Generator<T, N> {
             self.strength_age += 1;
             self.inv_strength *= self.limits.breakdown.inverse_ratio(r);
         } else {
-            self.refresh_strength(kin1.stretch);
+            self.refresh_strength_step(kin1.stretch, r);
         }
         self.inv_strength
+    }
+
+    /// The exact evaluation of 1/E_B, spread over two steps so that neither carries a
+    /// logarithm and an exponential together (the step that does would be the largest of a
+    /// run whenever it falls on a Newton step): the first takes ln λ1 and carries 1/E_B by the
+    /// series as usual, the next sets 1/E_B(λ0) = 1/(c e^(p ln λ0)) from it and carries that
+    /// over its own step by the series. A jump (|r| beyond the series' range) is evaluated
+    /// at once.
+    #[cold]
+    #[inline(never)]
+    fn refresh_strength_step(&mut self, stretch: T, r: T) {
+        let breakdown = self.limits.breakdown;
+        if !(r.abs() <= T::from_f64(INCREMENT_MAX)) {
+            self.refresh_strength(stretch);
+        } else if self.strength_age == REFRESH_STEPS {
+            self.strength_log = log_stretch(stretch);
+            self.strength_age += 1;
+            self.inv_strength *= breakdown.inverse_ratio(r);
+        } else {
+            self.strength_age = 0;
+            let exact = T::ONE / breakdown.at_log(self.strength_log);
+            self.inv_strength = exact * breakdown.inverse_ratio(r);
+        }
     }
 
     /// 1/E_B at `stretch` exactly, 1/(V/m).
