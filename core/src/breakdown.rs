@@ -132,7 +132,7 @@ pub fn log_stretch<T: Real>(stretch: T) -> T {
 /// are evaluated at construction and at the step's occasional refresh of 1/E_B.
 #[inline(never)]
 fn power<T: Real>(x: T, p: T) -> T {
-    crate::exp_table::exp(p * x.ln())
+    crate::exp_table::exp(p * log_stretch(x))
 }
 
 /// The largest relative stretch change |λ1/λ0 − 1| of one step that
