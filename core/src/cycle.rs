@@ -10,9 +10,11 @@
 //! to no cycle.
 
 mod history;
+mod open;
 mod partial;
 
 pub use history::CycleHistory;
+pub use open::OpenCycle;
 
 use crate::energy::{Energies, EnergyAccumulator, EnergyScales};
 use crate::real::Real;
@@ -157,6 +159,8 @@ pub struct CycleTracker<T> {
     /// minimum again (the first step that can write the pending part), so that the closing step
     /// does not carry that work too.
     settling: bool,
+    /// The stretch before the first boundary, once that boundary is found ([`OpenCycle`]).
+    head: Option<CycleSummary<T>>,
 }
 
 impl<T: Real> CycleTracker<T> {
@@ -185,6 +189,7 @@ impl<T: Real> CycleTracker<T> {
             closed_since_mark: EnergyAccumulator::new(),
             mark_offset: None,
             settling: false,
+            head: None,
         }
     }
 
@@ -338,6 +343,8 @@ impl<T: Real> CycleTracker<T> {
                 max_stretch_ratio: stretch_max / self.rupture_stretch,
             });
             self.completed = self.completed.saturating_add(1);
+        } else {
+            self.keep_head();
         }
         self.open ^= 1;
         self.settling = true;

@@ -44,6 +44,7 @@ mod derived;
 mod failure;
 mod load;
 mod node;
+mod open_cycle;
 mod permittivity_track;
 mod readout;
 mod stages;

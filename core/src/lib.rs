@@ -106,7 +106,7 @@ pub use control::{
     max_replays, splitmix_uniform, ControlFlags, ControlSettings, Controller, Decision, Prediction,
     Sea, SeaSettings, StretchMemory, Stroke, StrokeEnvelope, MAX_CANDIDATES, MAX_ENVELOPE_CYCLES,
 };
-pub use cycle::{CycleHistory, CycleSummary, CycleTracker, StepExtremes};
+pub use cycle::{CycleHistory, CycleSummary, CycleTracker, OpenCycle, StepExtremes};
 pub use energy::Energies;
 pub use envelope::{BoundaryPoint, Envelope, FailureMode};
 pub use error::ParamError;
