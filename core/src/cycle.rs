@@ -129,24 +129,34 @@ enum Phase {
 }
 /// The cycle detector: finds cycle boundaries, keeps the open cycle's sums, the energy window
 /// and the summary of the last completed cycle. Keep more summaries in a [`CycleHistory`].
+///
+/// The fields the step touches come first, in declaration order (`repr(C)`), so that they sit
+/// within the Cortex-M4F's ±1 KiB load offset of the model's base and need no address
+/// arithmetic; the cycle's summaries and the window's sums, read at boundaries, follow.
 #[derive(Clone, Debug)]
+#[repr(C)]
 pub struct CycleTracker<T> {
     hysteresis: T,
-    /// λ_R, for the cycle's largest λ/λ_R.
-    rupture_stretch: T,
-    /// ½V0 and ½mV0 (½h is given with each step and kept per block).
-    scales: EnergyScales<T>,
     phase: Phase,
     extreme: T,
     candidate_time: T,
-    has_boundary: bool,
-    boundary_time: T,
+    /// Index of the current part, 0 or 1.
+    open: usize,
+    /// The pending slot still holds the cycle that closed at the last boundary: its energies
+    /// join `closed_since_mark` and the slot is emptied when the phase turns to seeking a
+    /// minimum again (the first step that can write the pending part), so that the closing step
+    /// does not carry that work too.
+    settling: bool,
+    /// ½V0 and ½mV0 (½h is given with each step and kept per block).
+    scales: EnergyScales<T>,
     /// The open cycle's two parts: `parts[open]` runs from the last boundary to the candidate
     /// minimum (the current part), `parts[open ^ 1]` after it (the pending part). A boundary
     /// turns the pending part into the current one by flipping `open`, not by copying it.
     parts: [Partial<T>; 2],
-    /// Index of the current part, 0 or 1.
-    open: usize,
+    /// λ_R, for the cycle's largest λ/λ_R.
+    rupture_stretch: T,
+    has_boundary: bool,
+    boundary_time: T,
     completed: u32,
     last: Option<CycleSummary<T>>,
     /// Energies of the cycles closed since the window mark.
@@ -154,11 +164,6 @@ pub struct CycleTracker<T> {
     /// What `current + pending` held at the mark (subtracted once, when that cycle closes;
     /// `None` once subtracted, so that a close without a mark in its cycle skips it).
     mark_offset: Option<EnergyAccumulator<T>>,
-    /// The pending slot still holds the cycle that closed at the last boundary: its energies
-    /// join `closed_since_mark` and the slot is emptied when the phase turns to seeking a
-    /// minimum again (the first step that can write the pending part), so that the closing step
-    /// does not carry that work too.
-    settling: bool,
     /// The stretch before the first boundary, once that boundary is found ([`OpenCycle`]).
     head: Option<CycleSummary<T>>,
 }

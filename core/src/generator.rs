@@ -119,6 +119,7 @@ struct Latest<T> {
 /// bounded work per step. The model keeps the last completed cycle ([`Generator::cycles`]);
 /// a [`CycleHistory`] beside it keeps more.
 #[derive(Clone, Debug)]
+#[repr(C)]
 pub struct Generator<T, const N: usize> {
     params: Params<T, N>,
     derived: Derived<T, N>,
@@ -146,7 +147,6 @@ pub struct Generator<T, const N: usize> {
     latest: Latest<T>,
     /// The output [`Generator::step`] returns a reference to.
     output: StepOutput<T, N>,
-    cycles: CycleTracker<T>,
     /// E_B along the loading path, λ_R, the leakage law (docs/model.md §13).
     limits: failure::Limits<T>,
     /// The last step's leakage, i_Ri = G φC + i0 (constant when ohmic).
@@ -161,6 +161,9 @@ pub struct Generator<T, const N: usize> {
     instability: T,
     /// atan of the electrostrictive permittivity's argument at the current state.
     permittivity_atan: permittivity_track::AtanTrack<T>,
+    /// Last (`repr(C)`): its per-step fields lead it, its summaries and window sums, read at
+    /// boundaries only, end the model beyond the Cortex-M4F's ±1 KiB load offset.
+    cycles: CycleTracker<T>,
 }
 
 impl<T: Real, const N: usize> Generator<T, N> {

@@ -9,9 +9,10 @@ use crate::real::Real;
 const BLOCK: u8 = 16;
 
 /// Per-cycle accumulation of what happened since the opening boundary.
+/// The per-step fields first (`repr(C)`), the compensated sums of the flushed blocks last.
 #[derive(Clone, Copy, Debug, Default)]
+#[repr(C)]
 pub(super) struct Partial<T> {
-    pub(super) energies: EnergyAccumulator<T>,
     /// Unscaled increments of the open block (see [`EnergyScales`]), all of one step length.
     pub(super) block: Energies<T>,
     /// The factors of the open block.
@@ -20,6 +21,7 @@ pub(super) struct Partial<T> {
     pub(super) worst: StepExtremes<T>,
     pub(super) stretch_min: T,
     pub(super) stretch_max: T,
+    pub(super) energies: EnergyAccumulator<T>,
 }
 
 impl<T: Real> Partial<T> {
