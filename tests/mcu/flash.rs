@@ -5,12 +5,11 @@ use std::path::Path;
 
 use crate::firmware::{build_firmware, image};
 
-/// Flash the model may take in the image, bytes: the measured 18 304 B of the step with the
-/// failure margins and its accumulator merges out of line, plus 5 % (the diode's start from
-/// its bounds and VE's carried arctangent measure 18 784 B, within it). The target of 16 KiB
-/// ([`FLASH_TARGET`]) is not met: printed, not asserted (BENCHMARKS.md says where the bytes
-/// go).
-const FLASH_BUDGET: usize = 19_220;
+/// Flash the model may take in the image, bytes: the measured 18 120 B of the step with the
+/// margins from its own quantities, E_B's one logarithm and the model's fields laid out for
+/// the M4F's load offsets, plus 5 %. The target of 16 KiB ([`FLASH_TARGET`]) is not met:
+/// printed, not asserted (BENCHMARKS.md says where the bytes go).
+const FLASH_BUDGET: usize = 19_030;
 
 /// The flash target for the model, bytes.
 const FLASH_TARGET: usize = 16 * 1024;
