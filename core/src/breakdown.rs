@@ -175,7 +175,7 @@ impl<T: Real> BreakdownStrength<T> {
         self.at_log(log_stretch(stretch))
     }
 
-    /// E_B in V/m at ln λ = `log_stretch` ([`log_stretch`]): c · exp(p ln λ), the second half
+    /// E_B in V/m at `log_stretch` = ln λ: c · exp(p ln λ), the second half
     /// of [`BreakdownStrength::at`], so that the step can take the logarithm and the
     /// exponential on two steps (the same operations: `at(λ) == at_log(log_stretch(λ))`).
     #[inline(never)]

@@ -225,16 +225,17 @@ impl<T: Real, const N: usize> Generator<T, N> {
     #[inline(never)]
     fn refresh_strength_step(&mut self, stretch: T, r: T) {
         let breakdown = self.limits.breakdown;
-        if !(r.abs() <= T::from_f64(INCREMENT_MAX)) {
-            self.refresh_strength(stretch);
-        } else if self.strength_age == REFRESH_STEPS {
+        let in_range = r.abs() <= T::from_f64(INCREMENT_MAX);
+        if in_range && self.strength_age == REFRESH_STEPS {
             self.strength_log = log_stretch(stretch);
             self.strength_age += 1;
             self.inv_strength *= breakdown.inverse_ratio(r);
-        } else {
+        } else if in_range {
             self.strength_age = 0;
             let exact = T::ONE / breakdown.at_log(self.strength_log);
             self.inv_strength = exact * breakdown.inverse_ratio(r);
+        } else {
+            self.refresh_strength(stretch);
         }
     }
 
