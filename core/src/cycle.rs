@@ -136,17 +136,18 @@ enum Phase {
 #[derive(Clone, Debug)]
 #[repr(C)]
 pub struct CycleTracker<T> {
-    hysteresis: T,
-    phase: Phase,
-    extreme: T,
-    candidate_time: T,
     /// Index of the current part, 0 or 1.
     open: usize,
+    hysteresis: T,
+    extreme: T,
+    candidate_time: T,
+    phase: Phase,
     /// The pending slot still holds the cycle that closed at the last boundary: its energies
     /// join `closed_since_mark` and the slot is emptied when the phase turns to seeking a
     /// minimum again (the first step that can write the pending part), so that the closing step
     /// does not carry that work too.
     settling: bool,
+    has_boundary: bool,
     /// ½V0 and ½mV0 (½h is given with each step and kept per block).
     scales: EnergyScales<T>,
     /// The open cycle's two parts: `parts[open]` runs from the last boundary to the candidate
@@ -155,7 +156,6 @@ pub struct CycleTracker<T> {
     parts: [Partial<T>; 2],
     /// λ_R, for the cycle's largest λ/λ_R.
     rupture_stretch: T,
-    has_boundary: bool,
     boundary_time: T,
     completed: u32,
     last: Option<CycleSummary<T>>,

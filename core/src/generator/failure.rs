@@ -43,23 +43,20 @@ impl<T: Real> Leak<T> {
     }
 }
 
-/// The failure limits prepared once per model: E_B = c λ^p along the loading path, λ_R.
+/// The failure limits prepared once per model: E_B = c λ^p along the loading path (λ_R and the
+/// leakage law are read from the options, so the model holds each once).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Limits<T> {
     pub(super) breakdown: crate::breakdown::BreakdownStrength<T>,
-    pub(super) rupture_stretch: T,
-    pub(super) field_activated: bool,
 }
 
 impl<T: Real> Limits<T> {
     pub(super) fn of<const N: usize>(params: &Params<T, N>) -> Self {
-        let o = &params.options;
         Limits {
-            breakdown: o
+            breakdown: params
+                .options
                 .breakdown
                 .along(params.loading, params.geometry.thickness_m),
-            rupture_stretch: o.rupture_stretch,
-            field_activated: o.leakage.law == LeakageLaw::FieldActivated,
         }
     }
 }
@@ -69,7 +66,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// Ri(E) linearized about the field the step reaches at constant charge.
     #[inline(always)]
     pub(super) fn prepare_leak(&mut self, inv_cap: T, kin1: &Kinematics<T>) {
-        if self.limits.field_activated {
+        if self.params.options.leakage.law == LeakageLaw::FieldActivated {
             self.leak = self.field_activated_leak(self.charge.value() * inv_cap, kin1);
         }
     }
@@ -160,7 +157,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         // NaN fails every comparison, so it takes the slow path too.
         if !(field_ratio < T::ONE
             && instability < T::ONE
-            && stretch < self.limits.rupture_stretch
+            && stretch < self.params.options.rupture_stretch
             && s1 >= o.wrinkle_stress_pa
             && s2 >= o.wrinkle_stress_pa)
         {
@@ -191,7 +188,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         if v.instability >= T::ONE {
             f |= Flags::UNSTABLE;
         }
-        if v.stretch >= self.limits.rupture_stretch {
+        if v.stretch >= self.params.options.rupture_stretch {
             f |= Flags::RUPTURE;
         }
         f
@@ -328,7 +325,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             field_ratio: field * self.inv_strength,
             min_tension_pa: l.stress_1_pa.min(l.stress_2_pa),
             stability_margin: T::ONE - self.instability,
-            stretch_ratio: self.kin.stretch / self.limits.rupture_stretch,
+            stretch_ratio: self.kin.stretch / self.params.options.rupture_stretch,
         }
     }
 }
