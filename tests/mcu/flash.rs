@@ -5,11 +5,11 @@ use std::path::Path;
 
 use crate::firmware::{build_firmware, image};
 
-/// Flash the model may take in the image, bytes: the measured 18 120 B of the step with the
+/// Flash the model may take in the image, bytes: the measured 18 096 B of the step with the
 /// margins from its own quantities, E_B's one logarithm and the model's fields laid out for
 /// the M4F's load offsets, plus 5 %. The target of 16 KiB ([`FLASH_TARGET`]) is not met:
 /// printed, not asserted (BENCHMARKS.md says where the bytes go).
-const FLASH_BUDGET: usize = 19_030;
+const FLASH_BUDGET: usize = 19_010;
 
 /// The flash target for the model, bytes.
 const FLASH_TARGET: usize = 16 * 1024;
