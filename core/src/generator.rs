@@ -44,6 +44,7 @@ mod derived;
 mod failure;
 mod load;
 mod node;
+mod open_cycle;
 mod permittivity_track;
 mod readout;
 mod stages;
@@ -118,6 +119,7 @@ struct Latest<T> {
 /// bounded work per step. The model keeps the last completed cycle ([`Generator::cycles`]);
 /// a [`CycleHistory`] beside it keeps more.
 #[derive(Clone, Debug)]
+#[repr(C)]
 pub struct Generator<T, const N: usize> {
     params: Params<T, N>,
     derived: Derived<T, N>,
@@ -145,7 +147,6 @@ pub struct Generator<T, const N: usize> {
     latest: Latest<T>,
     /// The output [`Generator::step`] returns a reference to.
     output: StepOutput<T, N>,
-    cycles: CycleTracker<T>,
     /// E_B along the loading path, λ_R, the leakage law (docs/model.md §13).
     limits: failure::Limits<T>,
     /// The last step's leakage, i_Ri = G φC + i0 (constant when ohmic).
@@ -154,10 +155,15 @@ pub struct Generator<T, const N: usize> {
     inv_strength: T,
     /// Steps since 1/E_B was last evaluated exactly.
     strength_age: u16,
+    /// ln λ of the step that began the exact evaluation of 1/E_B (see `failure`).
+    strength_log: T,
     /// k_el/k_mech at the current state (the stability margin is 1 − this).
     instability: T,
     /// atan of the electrostrictive permittivity's argument at the current state.
     permittivity_atan: permittivity_track::AtanTrack<T>,
+    /// Last (`repr(C)`): its per-step fields lead it, its summaries and window sums, read at
+    /// boundaries only, end the model beyond the Cortex-M4F's ±1 KiB load offset.
+    cycles: CycleTracker<T>,
 }
 
 impl<T: Real, const N: usize> Generator<T, N> {
@@ -221,6 +227,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             leak: failure::Leak::ohmic(&params),
             inv_strength: T::ZERO,
             strength_age: 0,
+            strength_log: T::ZERO,
             instability: T::ZERO,
             permittivity_atan: permittivity_track::AtanTrack::default(),
         };
