@@ -103,9 +103,9 @@ impl WindowEvents {
 
 /// The run for one compiled (T, N): the inputs of a chunk of steps are evaluated first (the
 /// excitation's arithmetic apart from the step's dependent chain) or read from the drive's table
-/// of one period ([`StepInputs`]), then the chunk goes through [`Generator::run`], which builds
-/// a full output only for the steps a grid samples. Chunks end at window events, which need the
-/// model between steps.
+/// of one period ([`StepInputs`]), then the chunk goes through [`Generator::run`]. Chunks end at
+/// window events and at the steps a grid samples, which need the model between steps, so a full
+/// output is built only for a sampled step and the step loop tests no step against the grids.
 fn run_typed<T: Real, const N: usize>(
     request: &Request<'_>,
     progress: &Progress,
@@ -126,13 +126,11 @@ fn run_typed<T: Real, const N: usize>(
     progress.start(request.steps, "core");
     let mut first = 1;
     while first <= request.steps {
-        let chunk = inputs.chunk(first, request.steps.min(events.next_step().max(first)));
+        let stop = events.next_step().min(tally.next_sample()).max(first);
+        let chunk = inputs.chunk(first, request.steps.min(stop));
         let last = first + chunk.len() as u64 - 1;
-        let mut k = first;
-        model.run(chunk.iter().copied(), |g, flags| {
-            tally.step(k, g, flags);
-            k += 1;
-        });
+        model.run(chunk.iter().copied(), |g, flags| tally.step(g, flags));
+        tally.sample(last, &model);
         events.handle(last, &mut model, &mut windows);
         if last / PROGRESS_STRIDE != (first - 1) / PROGRESS_STRIDE {
             progress.set(last);

@@ -12,6 +12,9 @@ const COUNTED: u16 = !(Flags::CONDUCTING.bits() | Flags::CYCLE_CLOSED.bits());
 pub(crate) struct Tally {
     recorder: Recorder,
     want_cycles: bool,
+    /// The bits that make a step need more than the test: COUNTED, and CYCLE_CLOSED when the
+    /// cycles are wanted.
+    watched: u16,
     cycles: Vec<CycleSummary<f64>>,
     flag_counts: [u64; 16],
     dt_s: f64,
@@ -22,6 +25,11 @@ impl Tally {
         Tally {
             recorder: Recorder::new(&request.grids),
             want_cycles: request.cycles,
+            watched: if request.cycles {
+                COUNTED | Flags::CYCLE_CLOSED.bits()
+            } else {
+                COUNTED
+            },
             cycles: Vec::new(),
             flag_counts: [0; 16],
             dt_s: request.dt_s,
@@ -33,23 +41,34 @@ impl Tally {
         self.recorder.offer(0, 0.0, &g.output_now(), &g.margins());
     }
 
-    /// Keeps what is wanted of step `k`, the model just past it.
+    /// Counts the flags of a step and keeps the cycle it closed, the model just past it. The
+    /// samples are the caller's ([`Tally::next_sample`], [`Tally::sample`]), so that the step
+    /// loop does not test each step against the grids.
     #[inline]
-    pub(crate) fn step<T: Real, const N: usize>(
-        &mut self,
-        k: u64,
-        g: &Generator<T, N>,
-        flags: Flags,
-    ) {
-        let bits = flags.bits() & COUNTED;
-        if bits != 0 {
-            count_bits(&mut self.flag_counts, bits);
+    pub(crate) fn step<T: Real, const N: usize>(&mut self, g: &Generator<T, N>, flags: Flags) {
+        // One test on the usual step: no counted bit, no cycle closed that is wanted.
+        if flags.bits() & self.watched != 0 {
+            self.rare_step(g, flags);
         }
+    }
+
+    #[inline(never)]
+    fn rare_step<T: Real, const N: usize>(&mut self, g: &Generator<T, N>, flags: Flags) {
+        count_bits(&mut self.flag_counts, flags.bits() & COUNTED);
         if self.want_cycles && flags.contains(Flags::CYCLE_CLOSED) {
             if let Some(c) = g.cycles().last() {
                 self.cycles.push(c.to_f64());
             }
         }
+    }
+
+    /// The next step a grid samples (u64::MAX when none is left).
+    pub(crate) fn next_sample(&self) -> u64 {
+        self.recorder.next
+    }
+
+    /// Offers step `k`, the model just past it, to the grids.
+    pub(crate) fn sample<T: Real, const N: usize>(&mut self, k: u64, g: &Generator<T, N>) {
         if k >= self.recorder.next {
             let t = k as f64 * self.dt_s;
             self.recorder.offer(k, t, &g.output_now(), &g.margins());
