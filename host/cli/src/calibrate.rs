@@ -18,11 +18,13 @@ pub enum Format {
     Json,
 }
 
-/// The `deg calibrate` subcommands.
+// The `deg calibrate` subcommands. Not a doc comment: clap would make it the parent's about over
+// the variant's in `Command`, whose flags are built deferred.
 #[derive(Clone, Debug, PartialEq, clap::Subcommand)]
 pub enum CalibrateCommand {
     /// Fit μ and N Maxwell branches (β, Γ̇) to uniaxial tensile tests at constant strain rates
     /// (λ = exp(δ̇ t)); CSV columns strain_rate_per_s, time_s (or stretch), nominal_stress_pa.
+    #[command(allow_negative_numbers = true)]
     Mechanical {
         /// The tensile data (CSV with a header row).
         #[arg(long, value_name = "FILE.csv")]
@@ -47,6 +49,7 @@ pub enum CalibrateCommand {
     },
     /// Fit α0..α3 of ε_r(I1) = A/(α0 + α1 atan(α2 + α3 (I1 − 3))), I1 = 2λ² + λ⁻⁴, to the
     /// permittivity at equibiaxial stretches; CSV columns stretch, eps_r.
+    #[command(allow_negative_numbers = true)]
     Permittivity {
         /// The permittivity data (CSV with a header row).
         #[arg(long, value_name = "FILE.csv")]
@@ -66,7 +69,7 @@ pub enum CalibrateCommand {
         format: Format,
     },
     /// Regenerate the synthetic data sets (tensile.csv, permittivity.csv) into DIR.
-    #[command(hide = true)]
+    #[command(hide = true, allow_negative_numbers = true)]
     Synth {
         /// Target directory.
         #[arg(long, value_name = "DIR", default_value = "data/synthetic")]

@@ -44,7 +44,8 @@ Examples:
   deg compare data/sample-trace.csv --format json
   deg compare --precision f32 --plot cmp/";
 
-/// Arguments of `deg compare`.
+// Arguments of `deg compare`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct CompareArgs {

@@ -42,7 +42,8 @@ pub enum StrategyArg {
     Fixed,
 }
 
-/// Arguments of `deg control`.
+// Arguments of `deg control`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct ControlArgs {

@@ -28,7 +28,8 @@ Examples:
   deg cycle --model hyp --rext 1G --format json
   deg cycle --window-start 1000 --duration 1001   a viscously stabilised cycle";
 
-/// Arguments of `deg cycle`.
+// Arguments of `deg cycle`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct CycleArgs {

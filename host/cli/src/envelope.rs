@@ -36,7 +36,8 @@ Examples:
   deg envelope --preset cycle-hyp-1hz --plot figures/
   deg envelope --model hyp --format json --intervals 16384";
 
-/// Arguments of `deg envelope`.
+// Arguments of `deg envelope`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct EnvelopeArgs {

@@ -32,7 +32,8 @@ Examples:
   deg lambda-max --lambda-o 1.8 --frequency 0.1 --diode no-reverse --format json
   deg lambda-max --lambda-o 4 --engine core --steps-per-cycle 400 --stress mechanical";
 
-/// Arguments of `deg lambda-max`.
+// Arguments of `deg lambda-max`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct LambdaMaxArgs {

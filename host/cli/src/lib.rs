@@ -67,7 +67,14 @@ Documentation: docs/cli.md";
 
 /// The `deg` command.
 #[derive(Debug, Parser)]
-#[command(name = "deg", version, about = ABOUT, long_about = LONG_ABOUT, after_help = EXAMPLES)]
+#[command(
+    name = "deg",
+    version,
+    about = ABOUT,
+    long_about = LONG_ABOUT,
+    after_help = EXAMPLES,
+    allow_negative_numbers = true
+)]
 pub struct Cli {
     /// Do not print warnings (status bits such as FIELD_HIGH, ignored trace columns) or the
     /// names of the plot files written.
@@ -83,41 +90,59 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// The subcommands.
+/// The subcommands. Each one's flags are added only when it is built (`defer`): parsing builds
+/// the one the command line names, so a process does not build the flags of the other eleven
+/// (each flattens the scenario's registry flags). A negative number is a value on every command
+/// (a flag's range, not the parser, refuses `--margin -0.5`): the setting is on each variant,
+/// here and in the nested subcommands, since a deferred command's own subcommands do not exist
+/// before it is built.
 // Parsed once per process: the variants' sizes (a sweep's axes beside a bare command) cost
 // nothing worth an indirection.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Subcommand)]
+#[command(defer = true)]
 pub enum Command {
     /// Simulate and write the time series as CSV (t, λ, φo, φC, v_N, Q, C, currents, S1, S2,
     /// λv, flags); optionally plot it.
+    #[command(allow_negative_numbers = true)]
     Run(run::RunArgs),
     /// The energies of one cycle, the window [--window-start, + 1/f], in kJ/m³ and η.
+    #[command(allow_negative_numbers = true)]
     Cycle(cycle::CycleArgs),
     /// Replay a recorded stretch trace (CSV): time series and the detected cycles.
+    #[command(allow_negative_numbers = true)]
     Replay(replay::ReplayArgs),
     /// Run the core and the reference on the same case and report their differences.
+    #[command(allow_negative_numbers = true)]
     Compare(compare::CompareArgs),
     /// List the built-in scenarios (the paper's cases) for --preset.
+    #[command(allow_negative_numbers = true)]
     Presets,
     /// Reproduce the paper: every published number beside deg's, and the figures.
+    #[command(allow_negative_numbers = true)]
     Paper(paper::PaperArgs),
     /// One cycle's metrics over a grid of one or two parameters, in parallel; CSV and heat map.
+    #[command(allow_negative_numbers = true)]
     Sweep(sweep::SweepArgs),
     /// The largest amplitude Λ with S1 >= 0 over a stabilised cycle (Table 4).
+    #[command(allow_negative_numbers = true)]
     LambdaMax(lambda_max::LambdaMaxArgs),
     /// The operating envelope bounded by the failure modes, its maximal energy per cycle and
     /// the fraction of it the scenario's cycle converts.
+    #[command(allow_negative_numbers = true)]
     Envelope(envelope::EnvelopeArgs),
     /// Replay a trace with the priming voltage chosen in the loop; judge it by the failure rule.
+    #[command(allow_negative_numbers = true)]
     Control(control::ControlArgs),
     /// Write a generated stretch trace (waves, heel strikes).
+    #[command(allow_negative_numbers = true)]
     Trace {
         /// Which trace.
         #[command(subcommand)]
         command: trace::TraceCommand,
     },
     /// Fit material parameters to test data.
+    #[command(allow_negative_numbers = true)]
     Calibrate {
         /// What to fit.
         #[command(subcommand)]
@@ -146,17 +171,11 @@ pub enum ReportFormat {
     Json,
 }
 
-/// `deg`'s command-line grammar: [`Cli`]'s, with negative numbers accepted as values on every
-/// subcommand (a flag's range, not the parser, refuses `--margin -0.5`), the same tree for
-/// the binary and for in-process callers.
+/// `deg`'s command-line grammar, the same tree for the binary and for in-process callers. Its
+/// subcommands' flags are deferred ([`Command`]): parsing builds what it needs, and a caller
+/// that inspects the tree calls [`clap::Command::build`] first.
 pub fn command() -> clap::Command {
-    negative_numbers(Cli::command())
-}
-
-fn negative_numbers(cmd: clap::Command) -> clap::Command {
-    // Subcommands nest two deep (trace waves, calibrate mechanical, sweep merge).
-    cmd.allow_negative_numbers(true)
-        .mut_subcommands(negative_numbers)
+    Cli::command()
 }
 
 /// Parses the command line, runs it and returns the exit status (clap exits by itself,

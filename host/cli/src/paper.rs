@@ -45,7 +45,8 @@ pub enum PaperFormat {
     Markdown,
 }
 
-/// Arguments of `deg paper`.
+// Arguments of `deg paper`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct PaperArgs {

@@ -34,7 +34,8 @@ Examples:
   deg replay data/sample-trace.csv --out replay.csv --every 10 --plot figs/
   deg replay my-trace.csv --model ve --dt 0.5m --format json";
 
-/// Arguments of `deg replay`.
+// Arguments of `deg replay`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct ReplayArgs {

@@ -35,7 +35,8 @@ pub enum SeriesFormat {
     Csv,
 }
 
-/// Arguments of `deg run`.
+// Arguments of `deg run`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(after_help = AFTER)]
 pub struct RunArgs {
@@ -57,7 +58,9 @@ pub struct RunArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// The time-series flags of `deg run` and `deg replay`: which steps are written.
+// The time-series flags of `deg run` and `deg replay`: which steps are written. Not a doc
+// comment: clap would make it the help's about over the variant's in `Command`, whose flags
+// are built deferred.
 #[derive(Args, Debug)]
 pub struct SeriesArgs {
     /// Keep every N-th step of the time series only (decimation; 1 = every step).

@@ -51,7 +51,8 @@ pub enum SweepFormat {
     Json,
 }
 
-/// Arguments of `deg sweep`.
+// Arguments of `deg sweep`. Not a doc comment: clap would make it the help's about over the
+// variant's in `Command`, whose flags are built deferred.
 #[derive(Args, Debug)]
 #[command(
     after_help = AFTER,
@@ -90,11 +91,13 @@ pub struct SweepArgs {
     pub shard: Option<Shard>,
 }
 
-/// The subcommands of `deg sweep`.
+// The subcommands of `deg sweep`. Not a doc comment: clap would make it the parent's about over
+// the variant's in `Command`, whose flags are built deferred.
 #[derive(Subcommand, Debug)]
 pub enum SweepCommand {
     /// Join the parts written by `deg sweep ... --shard K/N` (all N of them, in any order)
     /// into exactly the CSV the unsplit sweep writes.
+    #[command(allow_negative_numbers = true)]
     Merge(MergeArgs),
 }
 

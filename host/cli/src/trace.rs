@@ -19,12 +19,15 @@ Examples:
   deg trace waves --seed 11 --duration 600 --out waves-11.csv
   deg trace heel --seed 3 --duration 60 --out walk.csv";
 
-/// `deg trace`: which kind of trace.
+// `deg trace`: which kind of trace. Not a doc comment: clap would make it the parent's about over
+// the variant's in `Command`, whose flags are built deferred.
 #[derive(Debug, Subcommand)]
 pub enum TraceCommand {
     /// An irregular sea (Pierson–Moskowitz spectrum) mapped to stretch.
+    #[command(allow_negative_numbers = true)]
     Waves(TraceArgs),
     /// A walker's heel strikes.
+    #[command(allow_negative_numbers = true)]
     Heel(HeelArgs),
 }
 

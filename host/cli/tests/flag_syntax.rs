@@ -42,7 +42,8 @@ fn a_negative_number_is_a_value_for_every_flag_that_takes_one() {
 
 #[test]
 fn reports_without_rows_list_only_the_formats_they_write() {
-    let root = deg_host::command();
+    let mut root = deg_host::command();
+    root.build();
     for name in ["lambda-max", "envelope"] {
         let sub = root.find_subcommand(name).unwrap();
         let format = sub
