@@ -248,13 +248,12 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
     let header = timeseries::header(spec.branches.len());
     let names: Vec<&str> = header.split(',').collect();
     for s in outcome.samples.iter().flatten() {
-        // v − v is 0 for a finite v and NaN for NaN or ±∞: one pass without the names, which
-        // are looked up only for a sample that fails.
-        let probe = s
+        // One pass without the names, which are looked up only for a sample that fails.
+        let finite = s
             .columns()
             .chain(margin_cells(&s.margins).map(|c| c.1))
-            .fold(0.0, |acc, v| acc + (v - v));
-        if probe == 0.0 {
+            .all(f64::is_finite);
+        if finite {
             continue;
         }
         let bad = s
