@@ -248,6 +248,14 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
     let header = timeseries::header(spec.branches.len());
     let names: Vec<&str> = header.split(',').collect();
     for s in outcome.samples.iter().flatten() {
+        // One pass without the names, which are looked up only for a sample that fails.
+        let finite = s
+            .columns()
+            .chain(margin_cells(&s.margins).map(|c| c.1))
+            .all(f64::is_finite);
+        if finite {
+            continue;
+        }
         let bad = s
             .columns()
             .enumerate()
