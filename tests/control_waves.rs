@@ -131,6 +131,27 @@ fn ratio_per_new_seed() {
     report(settings(), &[41, 42, 43, 44]);
 }
 
+/// The controller alone on the design seeds (11–14), for iterating on its design: the best
+/// constant voltages do not depend on it (`ratio_per_design_seed` measures them),
+/// `cargo test --release --test control_waves -- --ignored --nocapture mpc_per_design_seed`.
+#[test]
+#[ignore]
+fn mpc_per_design_seed() {
+    let s = settings();
+    for seed in [11, 12, 13, 14] {
+        let waves = Waves::new(WaveSettings::default(), seed);
+        let at = |t: f64| waves.stretch_at(t);
+        let (mpc, _) = run_controlled(params(), at, 600.0, Strategy::Mpc, s).unwrap();
+        println!(
+            "seed {seed}: mpc dE {:.6} J (passes {}, max E/E_B {:.4}, tension lost {})",
+            mpc.delta_e_j,
+            mpc.passes(s.field_margin),
+            mpc.max_field_ratio,
+            mpc.tension_lost_steps
+        );
+    }
+}
+
 /// The design seeds without the guard after the peak, the plan's fall × 1.15 as before it (a
 /// sensitivity, not a setting),
 /// `cargo test --release --test control_waves -- --ignored --nocapture without_the_guard`.

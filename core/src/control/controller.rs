@@ -94,10 +94,19 @@ impl<T: Real, const M: usize> Controller<T, M> {
     /// [`Controller::voltage`] is applied.
     #[inline]
     pub fn apply_load<const N: usize>(&self, model: &mut Generator<T, N>) -> T {
-        let load = match self.load_ohm() {
-            Some(drain) => drain,
-            None if self.base_load > T::ZERO => self.base_load,
-            None => return model.params().circuit.rext_ohm,
+        self.load_with(&self.drain, model)
+    }
+
+    /// Sets `model`'s load to what the guard `drain` asks for: the drain load while it drains,
+    /// the base load otherwise. The loop and the replays both set their loads here, from the
+    /// one guard ([`DrainGuard::observe`] decides when it latches and when it lets go).
+    fn load_with<const N: usize>(&self, drain: &DrainGuard, model: &mut Generator<T, N>) -> T {
+        let load = if drain.draining() {
+            self.settings.drain_load_ohm
+        } else if self.base_load > T::ZERO {
+            self.base_load
+        } else {
+            return model.params().circuit.rext_ohm;
         };
         if model.params().circuit.rext_ohm != load {
             // Both loads are valid: the drain load was checked with the settings, the base
@@ -316,8 +325,9 @@ impl<T: Real, const M: usize> Controller<T, M> {
         }
     }
 
-    /// The load guard in a replay: `copy` switches to the drain load when the guard latches
-    /// and keeps it to the replay's end (the loop releases it when the diode conducts again).
+    /// The load guard in a replay, as in the loop: the guard observes the step `copy` just
+    /// took, and the copy's load for its next step follows the guard (the drain load once it
+    /// latches, the base load again when it lets go as the diode conducts again).
     fn replay_drain<const N: usize>(
         &self,
         drain: &mut DrainGuard,
@@ -325,9 +335,8 @@ impl<T: Real, const M: usize> Controller<T, M> {
         flags: Flags,
     ) {
         let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
-        if !drain.draining() && drain.observe(copy, flags, fraction, field) {
-            let _ = copy.set_load(self.settings.drain_load_ohm);
-        }
+        drain.observe(copy, flags, fraction, field);
+        self.load_with(drain, copy);
     }
 
     /// The field ratio at which the guard after the peak drains.
