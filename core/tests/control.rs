@@ -27,8 +27,9 @@ fn params() -> Params<f64, 1> {
     p
 }
 
-/// Runs `seconds` of `stretch(t)` with the controller in the loop; returns its decisions with
-/// the realised ΔE and peak E/E_B of the cycle each decision was made for.
+/// Runs `seconds` of `stretch(t)` with the controller in the loop; returns its decisions at the
+/// boundaries (not the crest revisions, core/tests/control_crest.rs) with the realised ΔE and
+/// peak E/E_B of the cycle each decision was made for.
 fn run(
     settings: ControlSettings<f64>,
     seconds: f64,
@@ -48,7 +49,8 @@ fn run(
         };
         let flags = g.advance(input);
         peak = peak.max(c.field_ratio(&g));
-        if let Some(d) = c.observe(&g, flags) {
+        let decision = c.observe(&g, flags);
+        if let Some(d) = decision.filter(|d| !d.flags.contains(ControlFlags::REVISED)) {
             let realised = g.cycles().last().unwrap().delta_e();
             if let Some(last) = out.last_mut() {
                 (last.1, last.2) = (realised, peak);
@@ -168,11 +170,14 @@ fn on_a_steady_cosine_the_prediction_matches_the_realised_cycle() {
     // A repeating drive, planned as the last cycle repeated (one cycle of envelope): what remains is the error of the coarse replay (64 samples a cycle instead of
     // 2 000 steps) and of the state's drift from one cycle to the next.
     // The guard after the peak is off: it latches at a replay step (~31 ms) where the loop
-    // latches at a 1 ms step, an error of its own (docs/control.md).
+    // latches at a 1 ms step, an error of its own (docs/control.md). The crest revision is off:
+    // it changes the cycle the boundary's replay predicted (its own replay's error is in
+    // core/tests/control_crest.rs).
     let s = ControlSettings {
         stroke_scale: 1.0,
         envelope_cycles: 1,
         drain_fraction: 0.0,
+        crest_revision: false,
         ..ControlSettings::default_for_step(STEP_S)
     };
     let decisions = run(s, 60.0, |t| drive(t, 2.0, 0.0));

@@ -9,7 +9,6 @@ use super::settings::ControlSettings;
 use crate::error::ParamError;
 use crate::flags::Flags;
 use crate::generator::Generator;
-use crate::output::StepInput;
 use crate::real::Real;
 use crate::registry::ParamField;
 
@@ -22,24 +21,32 @@ use crate::registry::ParamField;
 /// [`crate::max_replays`]`(candidates) × (M + 1)` model steps.
 #[derive(Clone, Debug)]
 pub struct Controller<T, const M: usize> {
-    settings: ControlSettings<T>,
-    memory: StretchMemory<T, M>,
-    envelope: StrokeEnvelope<T>,
+    pub(super) settings: ControlSettings<T>,
+    pub(super) memory: StretchMemory<T, M>,
+    pub(super) envelope: StrokeEnvelope<T>,
     /// The decided priming voltage of the cycle in progress, V.
-    decided: T,
+    pub(super) decided: T,
     /// The voltage to apply now, V: `decided`, lowered by the charge guard.
-    applied: T,
+    pub(super) applied: T,
     /// The charge guard's cap Q_plan, C (zero: no cap).
-    charge_cap: T,
-    last_safe: T,
+    pub(super) charge_cap: T,
+    pub(super) last_safe: T,
     /// Largest realised |E|/E_B of the cycle in progress.
-    cycle_ratio: T,
-    cycle_tension_lost: bool,
-    boundaries: u32,
+    pub(super) cycle_ratio: T,
+    pub(super) cycle_tension_lost: bool,
+    pub(super) boundaries: u32,
     /// The load guard after the peak of the cycle in progress.
-    drain: DrainGuard,
+    pub(super) drain: DrainGuard,
     /// The model's own load, Ω, as seen while the guard did not act (the replays start at it).
-    base_load: T,
+    pub(super) base_load: T,
+    /// The voltage the applied one moves towards, V: `decided`, or the crest revision's.
+    pub(super) target: T,
+    /// `true` once the cycle in progress was revised at its crest (or passed it).
+    pub(super) revised: bool,
+    /// Highest stretch of the cycle in progress.
+    pub(super) cycle_high: T,
+    /// The last closed cycle's rise from its start to its peak.
+    pub(super) last_rise: T,
 }
 
 impl<T: Real, const M: usize> Controller<T, M> {
@@ -70,6 +77,10 @@ impl<T: Real, const M: usize> Controller<T, M> {
             boundaries: 0,
             drain: DrainGuard::default(),
             base_load: T::ZERO,
+            target: settings.initial_v,
+            revised: false,
+            cycle_high: stretch,
+            last_rise: T::ZERO,
         })
     }
 
@@ -100,7 +111,11 @@ impl<T: Real, const M: usize> Controller<T, M> {
     /// Sets `model`'s load to what the guard `drain` asks for: the drain load while it drains,
     /// the base load otherwise. The loop and the replays both set their loads here, from the
     /// one guard ([`DrainGuard::observe`] decides when it latches and when it lets go).
-    fn load_with<const N: usize>(&self, drain: &DrainGuard, model: &mut Generator<T, N>) -> T {
+    pub(super) fn load_with<const N: usize>(
+        &self,
+        drain: &DrainGuard,
+        model: &mut Generator<T, N>,
+    ) -> T {
         let load = if drain.draining() {
             self.settings.drain_load_ohm
         } else if self.base_load > T::ZERO {
@@ -145,7 +160,9 @@ impl<T: Real, const M: usize> Controller<T, M> {
         model: &Generator<T, N>,
         flags: Flags,
     ) -> Option<Decision<T>> {
+        let previous = self.memory.latest();
         self.memory.push(model.stretch());
+        self.cycle_high = self.cycle_high.max(model.stretch());
         self.cycle_ratio = self.cycle_ratio.max(self.field_ratio(model));
         self.cycle_tension_lost |= flags.contains(Flags::TENSION_LOST);
         if !self.drain.draining() {
@@ -154,13 +171,17 @@ impl<T: Real, const M: usize> Controller<T, M> {
         if !flags.contains(Flags::CYCLE_CLOSED) {
             let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
             self.drain.observe(model, flags, fraction, field);
+            let revision = self.past_crest(model, previous).then(|| self.revise(model));
             self.applied = self.guarded(model);
-            return None;
+            return revision;
         }
         let decision = self.decide(model);
         self.decided = decision.voltage_v;
+        self.target = decision.voltage_v;
         self.charge_cap = self.cap_of(&decision);
         self.applied = self.guarded(model);
+        self.last_rise = self.memory.stroke().rise;
+        (self.revised, self.cycle_high) = (false, model.stretch());
         self.memory.restart(model.stretch());
         self.drain.restart();
         self.cycle_ratio = T::ZERO;
@@ -187,11 +208,15 @@ impl<T: Real, const M: usize> Controller<T, M> {
     /// membrane charges towards Q = C(λ) φo (docs/model.md §4.4); applying at most Q_plan/C(λ)
     /// keeps the plate charge within the plan's largest when the wave stretches the membrane
     /// further than planned. Once the diode blocks, no voltage can take charge back.
+    /// The applied voltage moves towards that goal at most `slew_v_per_s` a step.
     fn guarded<const N: usize>(&self, model: &Generator<T, N>) -> T {
-        if self.charge_cap <= T::ZERO {
-            return self.decided;
-        }
-        self.decided.min(self.charge_cap / model.capacitance_f())
+        let goal = if self.charge_cap <= T::ZERO {
+            self.target
+        } else {
+            self.target.min(self.charge_cap / model.capacitance_f())
+        };
+        self.settings
+            .slewed(self.applied, goal, self.settings.step_s)
     }
 
     /// The decision at a boundary, from the recording of the cycle that just closed.
@@ -235,116 +260,12 @@ impl<T: Real, const M: usize> Controller<T, M> {
         decision
     }
 
-    /// The replay of the coming cycle at priming voltage `voltage_v`, on a copy of `model`.
-    pub fn predict<const N: usize>(&self, model: &Generator<T, N>, voltage_v: T) -> Prediction<T> {
-        let mut copy = model.clone();
-        copy.reset_window();
-        // The base load is valid: it is the model's own (checked when the model was built).
-        let _ = copy.set_load(self.base_load);
-        let mut drain = DrainGuard::default();
-        let mem = &self.memory;
-        let now = model.stretch();
-        let plan = self.plan();
-        let origin = mem.origin();
-        let dt = self.settings.step_s * T::from_u32(mem.stride());
-        let mut p = Prediction {
-            voltage_v,
-            trusted: true,
-            ..Prediction::default()
-        };
-        let tail = (mem.tail_steps() > 0).then(|| {
-            (
-                mem.latest(),
-                self.settings.step_s * T::from_u32(mem.tail_steps()),
-            )
-        });
-        let steps = mem.samples().iter().map(|&s| (s, dt)).chain(tail);
-        let mut acting = false;
-        for (i, (sample, dt_s)) in steps.enumerate() {
-            let planned = if i <= plan.peak {
-                plan.rise_gain * (sample - origin)
-            } else {
-                plan.rise_gain * (plan.peak_stretch - origin)
-                    - plan.fall_gain * (plan.peak_stretch - sample)
-            };
-            let input = StepInput {
-                stretch: now + planned,
-                battery_v: voltage_v,
-                dt_s,
-            };
-            let flags = copy.advance(input);
-            self.replay_drain(&mut drain, &mut copy, flags);
-            p.steps += 1;
-            p.trusted &= flags.bits() & UNTRUSTED.bits() == 0;
-            // Until the diode first conducts the battery does not act: the cycle in progress
-            // ends as it would at any candidate, and judging it would judge none of them.
-            acting |= flags.contains(Flags::CONDUCTING);
-            if !acting {
-                continue;
-            }
-            p.tension_lost_steps += flags.contains(Flags::TENSION_LOST) as u32;
-            p.max_field_ratio = p.max_field_ratio.max(self.field_ratio(&copy));
-            p.max_charge_c = p.max_charge_c.max(copy.charge_c());
-        }
-        p.delta_e_j = copy.window().delta_e();
-        p.stored_change_j = copy.electrostatic_energy_j() - model.electrostatic_energy_j();
-        p.trusted &= p.delta_e_j.is_finite() && p.max_field_ratio.is_finite();
-        p
-    }
-
-    /// The coming cycle's plan: the last cycle's shape from the present stretch, its rise
-    /// stretched to reach the highest crest of the envelope and its fall to `stroke_scale`
-    /// times the fall to the lowest trough of the envelope (neither less than the last
-    /// cycle's own). Planning the last crest only, the charge guard (which caps the charge at
-    /// the plan's) cut every larger wave short: on the design seeds that harvested 0.49–0.96 of
-    /// the best constant voltage, against 0.72–1.21 with the highest crest (docs/control.md).
-    fn plan(&self) -> Plan<T> {
-        let last = self.memory.stroke();
-        let tiny = T::from_f64(1e-9);
-        let peak_stretch = self.memory.origin() + last.rise;
-        let highest = self.envelope.highest().unwrap_or(last.trough + last.fall);
-        let rise = last.rise.max(highest - self.memory.latest());
-        let rise_gain = if last.rise > tiny {
-            rise / last.rise
-        } else {
-            T::ONE
-        };
-        let planned_peak = self.memory.latest() + rise_gain * last.rise;
-        let lowest = self.envelope.lowest().unwrap_or(last.trough);
-        let fall = self.settings.stroke_scale * last.fall.max(planned_peak - lowest);
-        let fall_gain = if last.fall > tiny {
-            fall / last.fall
-        } else {
-            self.settings.stroke_scale
-        };
-        Plan {
-            peak: last.peak,
-            peak_stretch,
-            rise_gain,
-            fall_gain,
-        }
-    }
-
-    /// The load guard in a replay, as in the loop: the guard observes the step `copy` just
-    /// took, and the copy's load for its next step follows the guard (the drain load once it
-    /// latches, the base load again when it lets go as the diode conducts again).
-    fn replay_drain<const N: usize>(
-        &self,
-        drain: &mut DrainGuard,
-        copy: &mut Generator<T, N>,
-        flags: Flags,
-    ) {
-        let (fraction, field) = (self.settings.drain_fraction, self.drain_field());
-        drain.observe(copy, flags, fraction, field);
-        self.load_with(drain, copy);
-    }
-
     /// The field ratio at which the guard after the peak drains.
-    fn drain_field(&self) -> T {
+    pub(super) fn drain_field(&self) -> T {
         self.settings.field_margin * T::from_f64(crate::control::drain::FIELD_SHARE)
     }
 
-    fn is_safe(&self, p: &Prediction<T>) -> bool {
+    pub(super) fn is_safe(&self, p: &Prediction<T>) -> bool {
         p.trusted && p.tension_lost_steps == 0 && p.max_field_ratio <= self.settings.field_margin
     }
 
@@ -372,19 +293,4 @@ impl<T: Real, const M: usize> Controller<T, M> {
             ControlFlags::NONE
         }
     }
-}
-
-/// A replay step flagged with any of these is not trusted.
-const UNTRUSTED: Flags = Flags::from_bits(
-    Flags::INPUT_INVALID.bits() | Flags::INPUT_SATURATED.bits() | Flags::DIODE_NOT_CONVERGED.bits(),
-);
-
-/// How the recorded cycle maps onto the planned one: samples up to `peak` rise by `rise_gain`
-/// times theirs, the rest fall from the planned peak by `fall_gain` times theirs.
-#[derive(Clone, Copy, Debug)]
-struct Plan<T> {
-    peak: usize,
-    peak_stretch: T,
-    rise_gain: T,
-    fall_gain: T,
 }

@@ -19,6 +19,9 @@ impl ControlFlags {
     pub const NO_SAFE_CANDIDATE: ControlFlags = ControlFlags(1 << 2);
     /// The choice lies on the ramp limit (not on the voltage range's own bound).
     pub const RAMP_LIMITED: ControlFlags = ControlFlags(1 << 3);
+    /// A revision once the crest of the wave under way has passed, not a decision at a
+    /// boundary: `voltage_v` tops up the one decided at the boundary (`previous_v`).
+    pub const REVISED: ControlFlags = ControlFlags(1 << 4);
 
     /// `true` if every bit of `other` is set.
     #[inline]

@@ -16,6 +16,8 @@ mod decision;
 mod drain;
 mod envelope;
 mod memory;
+mod replay;
+mod revision;
 mod sea;
 mod search;
 mod settings;

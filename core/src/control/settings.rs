@@ -44,6 +44,15 @@ pub struct ControlSettings<T> {
     /// The share of the mechanical stress the electrical stress εE² may take after the peak
     /// before the guard switches to `drain_load_ohm` (in [0, 1); 0: no guard).
     pub drain_fraction: T,
+    /// Revise the voltage once the crest of the wave under way has passed (the first fall
+    /// after the stretch rose half the last cycle's rise): the crest is then known, only the
+    /// trough is not, and a voltage up to `ramp_v_per_cycle` above the decided one tops the
+    /// membrane's charge up while its capacitance is largest.
+    pub crest_revision: bool,
+    /// Fastest change of the applied voltage, V/s (> 0): a step ΔV charges the membrane through
+    /// Rs and loses ½ C ΔV² (docs/model.md §4); a ramp over a time t ≫ Rs·C (≈ 3 ms) loses
+    /// about C ΔV² Rs C / t.
+    pub slew_v_per_s: T,
 }
 
 impl<T: Real> ControlSettings<T> {
@@ -51,7 +60,9 @@ impl<T: Real> ControlSettings<T> {
     /// rise to the highest crest and the fall to the lowest trough of the last 16 cycles
     /// (unscaled), the charge guard on, cycles of at least 100 steps, and the guard after the
     /// peak switching to 10 MΩ when the electrical stress reaches 95 % of the mechanical one or
-    /// the field the margin (docs/control.md).
+    /// the field the margin, the crest revision on, and the applied voltage slewed at most
+    /// 1 MV/s (1 kV a 1 ms step: a step of the ramp window at once; slower ramps harvested
+    /// less on the design seeds, docs/control.md).
     pub fn default_for_step(step_s: T) -> Self {
         ControlSettings {
             field_margin: T::from_f64(0.6),
@@ -67,7 +78,16 @@ impl<T: Real> ControlSettings<T> {
             min_cycle_steps: 100,
             drain_load_ohm: T::from_f64(10.0e6),
             drain_fraction: T::from_f64(0.95),
+            crest_revision: true,
+            slew_v_per_s: T::from_f64(1.0e6),
         }
+    }
+
+    /// `from` moved towards `to` by at most `slew_v_per_s` × `dt_s`, V.
+    #[inline]
+    pub fn slewed(&self, from: T, to: T, dt_s: T) -> T {
+        let most = self.slew_v_per_s * dt_s;
+        to.clamp_to(from - most, from + most)
     }
 
     /// Checks every field, naming the first invalid one.
@@ -127,6 +147,7 @@ impl<T: Real> ControlSettings<T> {
             f64::MAX,
             ">= 1",
         )?;
+        positive(ParamField::ControlSlew, self.slew_v_per_s)?;
         self.validate_guard()
     }
 

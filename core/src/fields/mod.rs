@@ -325,5 +325,6 @@ fields! {
         ControlMemory = "control.memory": "Controller: samples of its stretch memory.",
         ControlDrainLoad = "control.drain_load_ohm": "Controller: the load the guard after the peak switches to, Ω.",
         ControlDrainFraction = "control.drain_fraction": "Controller: share of the mechanical stress at which the guard drains.",
+        ControlSlew = "control.slew_v_per_s": "Controller: fastest change of the applied voltage, V/s.",
     }
 }
