@@ -69,32 +69,6 @@ impl<T: Real> StrokeEnvelope<T> {
         Some(seen.fold(first, |a, b| a.min(b)))
     }
 
-    /// The trough predicted after a crest λ_c: the least-squares line of the recorded troughs
-    /// on their crests, λ_trough ≈ a + b λ_c, lowered by the largest shortfall of a recorded
-    /// trough below its line (the lowest of the residuals: a quantile of 1/n of the cycles
-    /// recorded); `None` with fewer than 3 cycles or crests all alike. Work: two passes over
-    /// at most [`MAX_ENVELOPE_CYCLES`] cycles.
-    pub fn trough_after(&self, crest: T) -> Option<T> {
-        let n = self.filled as usize;
-        if n < 3 {
-            return None;
-        }
-        let pairs = || self.crests.iter().zip(self.troughs.iter()).take(n);
-        let count = T::from_u32(n as u32);
-        let (sc, st) = pairs().fold((T::ZERO, T::ZERO), |(a, b), (&c, &t)| (a + c, b + t));
-        let (mc, mt) = (sc / count, st / count);
-        let (sxx, sxy) = pairs().fold((T::ZERO, T::ZERO), |(a, b), (&c, &t)| {
-            (a + (c - mc) * (c - mc), b + (c - mc) * (t - mt))
-        });
-        if sxx <= T::from_f64(1e-12) {
-            return None;
-        }
-        let slope = sxy / sxx;
-        let line = |c: T| mt + slope * (c - mc);
-        let shortfall = pairs().fold(T::ZERO, |low, (&c, &t)| low.min(t - line(c)));
-        Some(line(crest) + shortfall)
-    }
-
     /// The highest crest λ_peak = λ_trough + fall recorded (`None` when empty).
     pub fn highest(&self) -> Option<T> {
         let mut seen = self.crests.iter().take(self.filled as usize).copied();

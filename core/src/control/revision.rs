@@ -74,16 +74,6 @@ impl<T: Real, const M: usize> Controller<T, M> {
         decision
     }
 
-    /// The trough the fall from the crest `crest` is planned to: predicted from the crest
-    /// ([`StrokeEnvelope::trough_after`]), else the lowest of the envelope.
-    fn planned_trough(&self, crest: T) -> T {
-        let lowest = self.envelope.lowest().unwrap_or(self.memory.origin());
-        match self.envelope.trough_after(crest) {
-            Some(t) if self.settings.trough_from_crest => t,
-            _ => lowest,
-        }
-    }
-
     /// The replay of the fall from the crest just passed at priming voltage `voltage_v`, on a
     /// copy of `model` with the loop's load guard: the cycle's own rise mirrored (the recorded
     /// samples in reverse, at the memory's step), scaled from the crest to the lowest trough of
@@ -100,7 +90,7 @@ impl<T: Real, const M: usize> Controller<T, M> {
         let mem = &self.memory;
         let crest = model.stretch();
         let origin = mem.origin();
-        let trough = self.planned_trough(crest).min(origin);
+        let trough = self.envelope.lowest().unwrap_or(origin).min(origin);
         let span = crest - origin;
         let gain = if span > T::from_f64(1e-9) {
             (crest - trough) / span

@@ -49,10 +49,6 @@ pub struct ControlSettings<T> {
     /// trough is not, and a voltage up to `ramp_v_per_cycle` above the decided one tops the
     /// membrane's charge up while its capacitance is largest.
     pub crest_revision: bool,
-    /// Plan the revision's fall to the trough predicted from the crest (the recent cycles'
-    /// troughs regressed on their crests, lowered by their largest shortfall) instead of the
-    /// lowest trough of the envelope.
-    pub trough_from_crest: bool,
     /// Fastest change of the applied voltage, V/s (> 0): a step ΔV charges the membrane through
     /// Rs and loses ½ C ΔV² (docs/model.md §4); a ramp over a time t ≫ Rs·C (≈ 3 ms) loses
     /// about C ΔV² Rs C / t.
@@ -83,7 +79,6 @@ impl<T: Real> ControlSettings<T> {
             drain_load_ohm: T::from_f64(10.0e6),
             drain_fraction: T::from_f64(0.95),
             crest_revision: true,
-            trough_from_crest: true,
             slew_v_per_s: T::from_f64(1.0e6),
         }
     }
