@@ -152,7 +152,25 @@ fn mpc_per_design_seed() {
     }
 }
 
-/// The design seeds without the guard after the peak, the plan's fall × 1.15 as before it (a
+/// Seeds picked after the crest revision was designed (51–54), run once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_fresh_seed`.
+#[test]
+#[ignore]
+fn ratio_per_fresh_seed() {
+    report(settings(), &[51, 52, 53, 54]);
+}
+
+/// Seeds picked after the voltage's return once the guard drains was designed (61–64), run
+/// once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_unseen_seed`.
+#[test]
+#[ignore]
+fn ratio_per_unseen_seed() {
+    report(settings(), &[61, 62, 63, 64]);
+}
+
+/// The design seeds without the guard after the peak, the plan's fall × 1.15, no crest revision and a
+/// ramp of 500 V as before the guard (a
 /// sensitivity, not a setting),
 /// `cargo test --release --test control_waves -- --ignored --nocapture without_the_guard`.
 #[test]
@@ -161,6 +179,8 @@ fn ratio_per_design_seed_without_the_guard() {
     let s = ControlSettings {
         stroke_scale: 1.15,
         drain_fraction: 0.0,
+        crest_revision: false,
+        ramp_v_per_cycle: 500.0,
         ..settings()
     };
     report(s, &[11, 12, 13, 14]);

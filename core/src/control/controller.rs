@@ -210,13 +210,27 @@ impl<T: Real, const M: usize> Controller<T, M> {
     /// further than planned. Once the diode blocks, no voltage can take charge back.
     /// The applied voltage moves towards that goal at most `slew_v_per_s` a step.
     fn guarded<const N: usize>(&self, model: &Generator<T, N>) -> T {
+        let target = self.after_drain(&self.drain, self.target);
         let goal = if self.charge_cap <= T::ZERO {
-            self.target
+            target
         } else {
-            self.target.min(self.charge_cap / model.capacitance_f())
+            target.min(self.charge_cap / model.capacitance_f())
         };
         self.settings
             .slewed(self.applied, goal, self.settings.step_s)
+    }
+
+    /// The voltage `raised` by the crest revision, once the guard `drain` has drained: back to
+    /// the one decided at the boundary. The top-up's charge is taken by then; should the drain
+    /// bring the membrane down to the battery before a deep trough, the membrane then holds
+    /// the decided voltage's charge C φo, not the raised one's (the loop and the revision's
+    /// replay both apply it here).
+    pub(super) fn after_drain(&self, drain: &DrainGuard, raised: T) -> T {
+        if drain.acted() {
+            raised.min(self.decided)
+        } else {
+            raised
+        }
     }
 
     /// The decision at a boundary, from the recording of the cycle that just closed.

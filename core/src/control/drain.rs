@@ -58,6 +58,12 @@ impl DrainGuard {
         self.draining
     }
 
+    /// `true` once the guard has drained in the cycle in progress (draining or let go).
+    #[inline]
+    pub fn acted(&self) -> bool {
+        self.draining || self.released
+    }
+
     /// A new cycle: the normal load, until the diode has conducted and stopped again.
     #[inline]
     pub fn restart(&mut self) {

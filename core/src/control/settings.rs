@@ -56,7 +56,7 @@ pub struct ControlSettings<T> {
 }
 
 impl<T: Real> ControlSettings<T> {
-    /// Margin 0.6, 0.1–10 kV, 500 V per cycle, 17 candidates, start at 1 kV, 1 ms steps, the
+    /// Margin 0.6, 0.1–10 kV, 1 kV per cycle, 17 candidates, start at 1 kV, 1 ms steps, the
     /// rise to the highest crest and the fall to the lowest trough of the last 16 cycles
     /// (unscaled), the charge guard on, cycles of at least 100 steps, and the guard after the
     /// peak switching to 10 MΩ when the electrical stress reaches 95 % of the mechanical one or
@@ -68,7 +68,7 @@ impl<T: Real> ControlSettings<T> {
             field_margin: T::from_f64(0.6),
             voltage_min_v: T::from_f64(100.0),
             voltage_max_v: T::from_f64(10.0e3),
-            ramp_v_per_cycle: T::from_f64(500.0),
+            ramp_v_per_cycle: T::from_f64(1000.0),
             initial_v: T::from_f64(1000.0),
             candidates: 17,
             step_s,
