@@ -132,23 +132,29 @@ fn ratio_per_new_seed() {
 }
 
 /// The controller alone on the design seeds (11–14), for iterating on its design: the best
-/// constant voltages do not depend on it (`ratio_per_design_seed` measures them),
+/// constant voltages do not depend on it (`ratio_per_design_seed` measures them), on the sea
+/// of the traces (σ = 0.25) and on a rougher one (σ = 0.28, deeper troughs than any design
+/// seed's): the margin asked of a design is that it passes on both,
 /// `cargo test --release --test control_waves -- --ignored --nocapture mpc_per_design_seed`.
 #[test]
 #[ignore]
 fn mpc_per_design_seed() {
     let s = settings();
-    for seed in [11, 12, 13, 14] {
-        let waves = Waves::new(WaveSettings::default(), seed);
-        let at = |t: f64| waves.stretch_at(t);
-        let (mpc, _) = run_controlled(params(), at, 600.0, Strategy::Mpc, s).unwrap();
-        println!(
-            "seed {seed}: mpc dE {:.6} J (passes {}, max E/E_B {:.4}, tension lost {})",
-            mpc.delta_e_j,
-            mpc.passes(s.field_margin),
-            mpc.max_field_ratio,
-            mpc.tension_lost_steps
-        );
+    for stroke_std in [0.25, 0.28] {
+        let mut sea = WaveSettings::default();
+        sea.sea.stroke_std = stroke_std;
+        for seed in [11, 12, 13, 14] {
+            let waves = Waves::new(sea, seed);
+            let at = |t: f64| waves.stretch_at(t);
+            let (mpc, _) = run_controlled(params(), at, 600.0, Strategy::Mpc, s).unwrap();
+            println!(
+                "sigma {stroke_std} seed {seed}: mpc dE {:.6} J (passes {}, max E/E_B {:.4}, tension lost {})",
+                mpc.delta_e_j,
+                mpc.passes(s.field_margin),
+                mpc.max_field_ratio,
+                mpc.tension_lost_steps
+            );
+        }
     }
 }
 
@@ -186,6 +192,15 @@ fn ratio_per_design_seed_without_the_guard() {
     report(s, &[11, 12, 13, 14]);
 }
 
+/// Seeds picked after the battery's follow of the membrane while the guard drains and the
+/// guard armed at a boundary above the new voltage were designed (71–74, 81–84), run once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_final_seed`.
+#[test]
+#[ignore]
+fn ratio_per_final_seed() {
+    report(settings(), &[71, 72, 73, 74, 81, 82, 83, 84]);
+}
+
 fn report(s: ControlSettings<f64>, seeds: &[u64]) {
     for &seed in seeds {
         let (mpc, v, fixed, error) = compare(seed, 600.0, s);
@@ -197,3 +212,4 @@ fn report(s: ControlSettings<f64>, seeds: &[u64]) {
         );
     }
 }
+

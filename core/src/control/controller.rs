@@ -183,7 +183,8 @@ impl<T: Real, const M: usize> Controller<T, M> {
         self.last_rise = self.memory.stroke().rise;
         (self.revised, self.cycle_high) = (false, model.stretch());
         self.memory.restart(model.stretch());
-        self.drain.restart();
+        let membrane_v = model.charge_c() / model.capacitance_f();
+        self.drain.restart(membrane_v > decision.voltage_v);
         self.cycle_ratio = T::ZERO;
         self.cycle_tension_lost = false;
         Some(decision)
@@ -210,7 +211,8 @@ impl<T: Real, const M: usize> Controller<T, M> {
     /// further than planned. Once the diode blocks, no voltage can take charge back.
     /// The applied voltage moves towards that goal at most `slew_v_per_s` a step.
     fn guarded<const N: usize>(&self, model: &Generator<T, N>) -> T {
-        let target = self.after_drain(&self.drain, self.target);
+        let membrane_v = model.charge_c() / model.capacitance_f();
+        let target = self.after_drain(&self.drain, self.target, membrane_v);
         let goal = if self.charge_cap <= T::ZERO {
             target
         } else {
@@ -221,12 +223,19 @@ impl<T: Real, const M: usize> Controller<T, M> {
     }
 
     /// The voltage `raised` by the crest revision, once the guard `drain` has drained: back to
-    /// the one decided at the boundary. The top-up's charge is taken by then; should the drain
-    /// bring the membrane down to the battery before a deep trough, the membrane then holds
-    /// the decided voltage's charge C φo, not the raised one's (the loop and the revision's
-    /// replay both apply it here).
-    pub(super) fn after_drain(&self, drain: &DrainGuard, raised: T) -> T {
-        if drain.acted() {
+    /// the one decided at the boundary, and while it drains no higher than
+    /// `FOLLOW_SHARE` × `membrane_v` (φC = Q/C, V; docs/model.md §4.4) nor lower than
+    /// `voltage_min_v`. The battery so follows the membrane down: the diode stays blocked and
+    /// the drain takes the charge below the decided voltage's C φo, where a battery held at
+    /// φo would stop it (the loop and the revision's replay both apply it here).
+    pub(super) fn after_drain(&self, drain: &DrainGuard, raised: T, membrane_v: T) -> T {
+        if drain.draining() {
+            let follow = membrane_v * T::from_f64(crate::control::drain::FOLLOW_SHARE);
+            raised
+                .min(self.decided)
+                .min(follow)
+                .max(self.settings.voltage_min_v)
+        } else if drain.acted() {
             raised.min(self.decided)
         } else {
             raised

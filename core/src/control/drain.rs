@@ -64,13 +64,25 @@ impl DrainGuard {
         self.draining || self.released
     }
 
-    /// A new cycle: the normal load, until the diode has conducted and stopped again.
+    /// A new cycle: the normal load, until the diode has conducted and stopped again, or at
+    /// once when `armed`: a boundary that leaves the membrane above the new voltage (a cycle
+    /// closed on a dip near a crest, after a revision topped the charge up) opens a cycle in
+    /// which the diode may never conduct, and the guard must still see the fall.
     #[inline]
-    pub fn restart(&mut self) {
-        *self = DrainGuard::default();
+    pub fn restart(&mut self, armed: bool) {
+        *self = DrainGuard {
+            conducted: armed,
+            ..DrainGuard::default()
+        };
     }
 }
 
 /// The share of the field margin at which the guard drains (a field still growing after the
 /// peak, E ∝ Q/A, is one the plan did not foresee).
 pub(crate) const FIELD_SHARE: f64 = 1.0;
+
+/// The share of the membrane's voltage φC the battery follows while the guard drains: below
+/// the node voltage φC·Rext/(Rext + Rs) (docs/model.md §4.1), so that the diode stays blocked
+/// (φD = φo − v_N < 0) with room for the slew's lag of a step, and the drain takes the membrane
+/// below the voltage decided at the boundary instead of the battery holding it there.
+pub(crate) const FOLLOW_SHARE: f64 = 0.9;

@@ -106,7 +106,8 @@ impl<T: Real, const M: usize> Controller<T, M> {
         let samples = mem.samples().iter().rev().copied().chain(Some(origin));
         let mut battery_v = self.applied;
         for sample in samples {
-            let goal = self.after_drain(&drain, voltage_v);
+            let membrane_v = copy.charge_c() / copy.capacitance_f();
+            let goal = self.after_drain(&drain, voltage_v, membrane_v);
             battery_v = self.settings.slewed(battery_v, goal, dt);
             let input = StepInput {
                 stretch: crest - gain * (crest - sample).max(T::ZERO),
