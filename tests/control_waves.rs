@@ -212,4 +212,3 @@ fn report(s: ControlSettings<f64>, seeds: &[u64]) {
         );
     }
 }
-
