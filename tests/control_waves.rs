@@ -131,7 +131,52 @@ fn ratio_per_new_seed() {
     report(settings(), &[41, 42, 43, 44]);
 }
 
-/// The design seeds without the guard after the peak, the plan's fall × 1.15 as before it (a
+/// The controller alone on the design seeds (11–14), for iterating on its design: the best
+/// constant voltages do not depend on it (`ratio_per_design_seed` measures them), on the sea
+/// of the traces (σ = 0.25) and on a rougher one (σ = 0.28, deeper troughs than any design
+/// seed's): the margin asked of a design is that it passes on both,
+/// `cargo test --release --test control_waves -- --ignored --nocapture mpc_per_design_seed`.
+#[test]
+#[ignore]
+fn mpc_per_design_seed() {
+    let s = settings();
+    for stroke_std in [0.25, 0.28] {
+        let mut sea = WaveSettings::default();
+        sea.sea.stroke_std = stroke_std;
+        for seed in [11, 12, 13, 14] {
+            let waves = Waves::new(sea, seed);
+            let at = |t: f64| waves.stretch_at(t);
+            let (mpc, _) = run_controlled(params(), at, 600.0, Strategy::Mpc, s).unwrap();
+            println!(
+                "sigma {stroke_std} seed {seed}: mpc dE {:.6} J (passes {}, max E/E_B {:.4}, tension lost {})",
+                mpc.delta_e_j,
+                mpc.passes(s.field_margin),
+                mpc.max_field_ratio,
+                mpc.tension_lost_steps
+            );
+        }
+    }
+}
+
+/// Seeds picked after the crest revision was designed (51–54), run once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_fresh_seed`.
+#[test]
+#[ignore]
+fn ratio_per_fresh_seed() {
+    report(settings(), &[51, 52, 53, 54]);
+}
+
+/// Seeds picked after the voltage's return once the guard drains was designed (61–64), run
+/// once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_unseen_seed`.
+#[test]
+#[ignore]
+fn ratio_per_unseen_seed() {
+    report(settings(), &[61, 62, 63, 64]);
+}
+
+/// The design seeds without the guard after the peak, the plan's fall × 1.15, no crest revision and a
+/// ramp of 500 V as before the guard (a
 /// sensitivity, not a setting),
 /// `cargo test --release --test control_waves -- --ignored --nocapture without_the_guard`.
 #[test]
@@ -140,9 +185,20 @@ fn ratio_per_design_seed_without_the_guard() {
     let s = ControlSettings {
         stroke_scale: 1.15,
         drain_fraction: 0.0,
+        crest_revision: false,
+        ramp_v_per_cycle: 500.0,
         ..settings()
     };
     report(s, &[11, 12, 13, 14]);
+}
+
+/// Seeds picked after the battery's follow of the membrane while the guard drains and the
+/// guard armed at a boundary above the new voltage were designed (71–74, 81–84), run once,
+/// `cargo test --release --test control_waves -- --ignored --nocapture ratio_per_final_seed`.
+#[test]
+#[ignore]
+fn ratio_per_final_seed() {
+    report(settings(), &[71, 72, 73, 74, 81, 82, 83, 84]);
 }
 
 fn report(s: ControlSettings<f64>, seeds: &[u64]) {

@@ -6,8 +6,9 @@
 //! exits with status 1.
 //!
 //! What is counted: per control step, `Generator::advance` plus `Controller::observe` on the
-//! steps without a boundary; per decision, `Controller::observe` at a boundary (the replays of
-//! every candidate). The stack is that of a decision (painted below the loop before each one).
+//! steps without a decision; per decision, `Controller::observe` at a boundary or at a crest
+//! revision (the replays of every candidate). The stack is that of a boundary's decision
+//! (painted below the loop before each one).
 //!
 //! Output, one `key=value` record a line:
 //! - `calibration empty_region=… nop100=… exact=…`
