@@ -140,7 +140,7 @@ pub fn replay_case(
 }
 
 /// The core's run of the trace: its detector's cycles from --window-start on, and the trace's
-/// unfinished edges as partial rows (a second run, over the edges only, when there are any).
+/// unfinished edges as partial rows, read from the model at the run's end.
 fn replay_core(
     case: &Case,
     steps: u64,
@@ -167,9 +167,10 @@ fn replay_core(
         .filter(|c| (c.start_s / dt).round() as u64 >= from)
         .map(|c| CycleRow::new(0, c, volume))
         .collect();
-    let windows = cycle_windows(&outcome.cycles, dt, from);
-    let spans = replay_edges::spans(&windows, from, steps);
-    rows.extend(replay_edges::core_edge_rows(case, steps, &spans, progress)?);
+    let whole = cycle_windows(&outcome.cycles, dt, from);
+    rows.extend(replay_edges::core_edge_rows(
+        &outcome, &whole, from, dt, volume,
+    ));
     Ok((
         outcome,
         judge_rows(case, replay_edges::numbered(rows)),

@@ -4,13 +4,10 @@
 //! with `partial: true` (numbered in order with the whole cycles, marked `*` in tables), never
 //! as a full cycle, and never with an η.
 
-use deg_scenario::case::Case;
-use deg_sim::core_run;
-use deg_sim::error::HostError;
-use deg_sim::progress::Progress;
+use deg_core::CycleSummary;
 use deg_sim::record::Sample;
 use deg_sim::report::{summary_from_samples, CycleRow};
-use deg_sim::simulation::{Grid, Request, StepRange};
+use deg_sim::simulation::{Grid, Outcome, StepRange};
 
 /// The most samples an edge keeps for its extremes (a longer edge is sampled every k-th step).
 pub const EDGE_SAMPLES: u64 = 100_000;
@@ -63,40 +60,81 @@ pub fn dense(range: StepRange) -> Grid {
     }
 }
 
-/// The rows of the partial `spans` on the core: one more run of the trace with an energy
-/// window and a grid over each (the core's detector keeps no open cycle to read at the end).
+/// The partial rows of a core run of `steps` steps whose whole cycles from step `from` on are
+/// `whole`, read from the model at the run's end ([`Outcome::head`], [`Outcome::open_cycle`]):
+/// the stretch before the first minimum when the rows start at the trace's start, and the cycle
+/// in progress after the last minimum. Without a whole cycle, from the trace's start, the two
+/// are one row; with `--window-start` past the last minimum, the cycle in progress is the row
+/// only if it opens at or after it. Edges shorter than two steps are none, as in [`spans`].
 pub fn core_edge_rows(
-    case: &Case,
-    steps: u64,
-    spans: &[Span],
-    progress: &Progress,
-) -> Result<Vec<CycleRow>, HostError> {
-    let edges: Vec<StepRange> = spans
-        .iter()
-        .filter(|s| s.partial)
-        .map(|s| s.range)
-        .collect();
-    if edges.is_empty() {
-        return Ok(vec![]);
-    }
-    let sc = &case.scenario;
-    let request = Request {
-        spec: &sc.spec,
-        excitation: case.excitation(),
-        dt_s: case.dt_s(),
-        steps,
-        windows: edges.clone(),
-        grids: edges.iter().map(|&r| dense(r)).collect(),
-        cycles: false,
+    outcome: &Outcome,
+    whole: &[StepRange],
+    from: u64,
+    dt: f64,
+    volume: f64,
+) -> Vec<CycleRow> {
+    let long = |c: &&CycleSummary<f64>| (c.duration_s / dt).round() >= 2.0;
+    let head = outcome.head.as_ref().filter(|_| from == 0);
+    let open = outcome.open_cycle.as_ref();
+    let edges: Vec<CycleSummary<f64>> = if !whole.is_empty() {
+        head.filter(long)
+            .into_iter()
+            .chain(open.filter(long))
+            .copied()
+            .collect()
+    } else if from == 0 {
+        let joined = match (head, open) {
+            (Some(h), Some(o)) => Some(joined(h, o)),
+            (h, o) => h.or(o).copied(),
+        };
+        joined.iter().filter(long).copied().collect()
+    } else {
+        let opens_after = |c: &&CycleSummary<f64>| (c.start_s / dt).round() >= from as f64;
+        open.filter(opens_after)
+            .filter(long)
+            .copied()
+            .into_iter()
+            .collect()
     };
-    let outcome = core_run::run(&request, sc.precision, progress)?;
-    let volume = sc.spec.volume_m3();
-    Ok(edges
+    edges
         .iter()
-        .zip(&outcome.windows)
-        .zip(&outcome.samples)
-        .map(|((r, e), samples)| row(*r, *e, samples, case.dt_s(), volume, true))
-        .collect())
+        .map(|c| CycleRow::new(0, &on_the_grid(c, dt), volume).judged(true, false))
+        .collect()
+}
+
+/// `c` with its start and end on the step grid k·dt, as the windows' rows have them (the
+/// model's clock, compensated in its precision, differs from k·dt in f32).
+fn on_the_grid(c: &CycleSummary<f64>, dt: f64) -> CycleSummary<f64> {
+    let step = |t: f64| (t / dt).round() as u64;
+    let range = StepRange {
+        start: step(c.start_s),
+        end: step(c.start_s + c.duration_s),
+    };
+    let (t0, t1) = range.times(dt);
+    CycleSummary {
+        start_s: t0,
+        duration_s: t1 - t0,
+        ..*c
+    }
+}
+
+/// The stretch `a` and the one `b` that follows it as one partial summary: the energies summed,
+/// the worse of each extreme.
+fn joined(a: &CycleSummary<f64>, b: &CycleSummary<f64>) -> CycleSummary<f64> {
+    let mut energies = a.energies;
+    energies.accumulate(&b.energies);
+    CycleSummary {
+        start_s: a.start_s,
+        duration_s: b.start_s + b.duration_s - a.start_s,
+        energies,
+        min_stress_pa: a.min_stress_pa.min(b.min_stress_pa),
+        stretch_min: a.stretch_min.min(b.stretch_min),
+        stretch_max: a.stretch_max.max(b.stretch_max),
+        max_field_v_per_m: a.max_field_v_per_m.max(b.max_field_v_per_m),
+        max_field_ratio: a.max_field_ratio.max(b.max_field_ratio),
+        min_stability_margin: a.min_stability_margin.min(b.min_stability_margin),
+        max_stretch_ratio: a.max_stretch_ratio.max(b.max_stretch_ratio),
+    }
 }
 
 /// The row of the window `range` with energies `energies` (J) and the extremes of the

@@ -110,7 +110,13 @@ pub fn check_outcome(
             format!("the cycle starting at {} s", derived(c.start_s)),
         )
     });
-    for (e, place) in windows.chain(cycles) {
+    let partial = outcome.head.iter().chain(&outcome.open_cycle).map(|c| {
+        (
+            &c.energies,
+            format!("the partial cycle starting at {} s", derived(c.start_s)),
+        )
+    });
+    for (e, place) in windows.chain(cycles).chain(partial) {
         let b = Balance::of(e);
         if !b.closes(scheme) {
             return Err(unbalanced(b, place, spec, scheme));

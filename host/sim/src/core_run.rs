@@ -140,7 +140,7 @@ fn run_typed<T: Real, const N: usize>(
         first = last + 1;
     }
     progress.finish();
-    Ok(tally.outcome(windows, request.steps))
+    Ok(tally.outcome(&model, windows, request.steps))
 }
 
 #[cfg(test)]

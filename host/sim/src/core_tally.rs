@@ -56,11 +56,21 @@ impl Tally {
         }
     }
 
-    /// The outcome of a run of `steps` steps with the windows' energies.
-    pub(crate) fn outcome(self, windows: Vec<Energies<f64>>, steps: u64) -> Outcome {
+    /// The outcome of a run of `steps` steps with the windows' energies, and (if cycles were
+    /// asked for) the model's unfinished cycles read at its end.
+    pub(crate) fn outcome<T: Real, const N: usize>(
+        self,
+        g: &Generator<T, N>,
+        windows: Vec<Energies<f64>>,
+        steps: u64,
+    ) -> Outcome {
+        let unfinished =
+            |c: Option<CycleSummary<T>>| c.filter(|_| self.want_cycles).map(|c| c.to_f64());
         Outcome {
             samples: self.recorder.samples,
             windows,
+            head: unfinished(g.head_cycle()),
+            open_cycle: unfinished(g.open_cycle()),
             cycles: self.cycles,
             flag_counts: self.flag_counts,
             steps,

@@ -238,7 +238,12 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
             }));
         }
     }
-    for c in &outcome.cycles {
+    for c in outcome
+        .cycles
+        .iter()
+        .chain(&outcome.head)
+        .chain(&outcome.open_cycle)
+    {
         if let Some((name, v)) = cycle_cells(c).find(|c| !c.1.is_finite()) {
             return Err(non_finite(spec, name, v, || {
                 format!("the cycle starting at {} s", derived(c.start_s))
@@ -337,6 +342,7 @@ mod tests {
             cycles: vec![],
             flag_counts: [0; 16],
             steps: 1,
+            ..Default::default()
         };
         assert!(check_outcome(&outcome, &spec).is_ok());
         outcome.samples[0][0].phi_c_v = f64::NAN;

@@ -91,6 +91,13 @@ pub struct Outcome {
     pub windows: Vec<Energies<f64>>,
     /// The cycles the core's detector closed (core engine, if asked), J.
     pub cycles: Vec<CycleSummary<f64>>,
+    /// The stretch before the detector's first minimum, as a partial summary, read from the
+    /// core at the end of the run (core engine, with `cycles`; `None` when the run started at a
+    /// minimum or found none), J.
+    pub head: Option<CycleSummary<f64>>,
+    /// The cycle in progress at the end of the run, as a partial summary from its opening
+    /// minimum (t = 0 if none was found) to the last step (core engine, with `cycles`), J.
+    pub open_cycle: Option<CycleSummary<f64>>,
     /// Steps with each status bit set (index = bit number; core engine only).
     pub flag_counts: [u64; 16],
     /// Steps taken (core) or accepted solver steps (reference).

@@ -73,6 +73,8 @@ pub fn run_reference(
         samples,
         windows: result.windows,
         cycles: vec![],
+        head: None,
+        open_cycle: None,
         flag_counts: [0; 16],
         steps: result.steps as u64,
     };
