@@ -2,7 +2,7 @@
 
 use super::{emit, json_text, note};
 use clap::{Args, ValueEnum};
-use deg_scenario::preflight::{check_work, Work};
+use deg_scenario::preflight::{check_work, Work, PAPER_WORK_LIMIT_STEPS};
 use deg_sim::error::HostError;
 use deg_sim::model::PaperModel;
 use deg_sim::output;
@@ -78,8 +78,8 @@ fn parse_grid(text: &str) -> Result<(usize, usize), String> {
     Ok((parse(a)?, parse(b)?))
 }
 
-/// The η maps' work before they start (the part that grows with --map-grid and
-/// --steps-per-cycle): 9 maps of NF × NR points on the core, each run over the window
+/// The η maps' work before they start, against `deg paper`'s own limit (the part that grows
+/// with --map-grid and --steps-per-cycle, checked before the output directory is created): 9 maps of NF × NR points on the core, each run over the window
 /// [200, 201] s at its frequency, (200 f + 1)·N steps, f geometric over 0.1 … 10 Hz.
 fn check_maps(opts: &Options) -> Result<(), HostError> {
     let (nf, nr) = opts.map_grid;
@@ -87,12 +87,15 @@ fn check_maps(opts: &Options) -> Result<(), HostError> {
     let f = paper::geometric(0.1, 10.0, nf);
     let mean = f.iter().map(|f| (200.0 * f + 1.0) * n).sum::<f64>() / f.len().max(1) as f64;
     let points = 9 * nf * nr;
-    check_work(&Work::runs(
-        mean,
-        points as f64,
-        format!("the η maps' {points} points ({nf}x{nr} each)"),
-        "lower --map-grid or --steps-per-cycle",
-    ))
+    check_work(
+        &Work::runs(
+            mean,
+            points as f64,
+            format!("the η maps' {points} points ({nf}x{nr} each)"),
+            "lower --map-grid or --steps-per-cycle",
+        )
+        .within(PAPER_WORK_LIMIT_STEPS),
+    )
 }
 
 /// Runs `deg paper`.

@@ -340,3 +340,29 @@ fn a_sweep_part_with_a_long_line_is_refused_at_its_line() {
     input_error(&out, "a.csv:2:", &["longer than 64 KiB"]);
     assert!(!dir.path().join("m.csv").exists());
 }
+
+#[test]
+fn paper_is_held_against_its_own_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    // 20× the default steps per cycle: the curves alone take about 4.9e9 core steps, past
+    // deg paper's own 2.5e9 (its defaults, 1.07e9 and 1.63e9 with --out, fit under it).
+    let out = deg_in(dir.path(), &["paper", "--steps-per-cycle", "4000"]);
+    refused(
+        &out,
+        &[
+            "deg paper's runs would take",
+            "limit of 2.5e9",
+            "lower --map-grid or --steps-per-cycle",
+            "--force",
+        ],
+        None,
+    );
+    let maps = dir.path().join("maps");
+    let grid = ["paper", "--out", "maps", "--map-grid", "60x60"];
+    let out = deg_in(dir.path(), &grid);
+    refused(
+        &out,
+        &["the η maps' 32400 points", "limit of 2.5e9"],
+        Some(&maps),
+    );
+}

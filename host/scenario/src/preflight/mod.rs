@@ -12,11 +12,22 @@ use deg_sim::error::HostError;
 use deg_sim::number::number;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+mod table;
+
+pub use table::limits_table;
+
 /// The most core steps a command does without `--force`: 10⁹, one to two minutes of the core
 /// on one core of the build machine (70–130 ns per step, BENCHMARKS.md). The paper's case
-/// takes 2.01·10⁵ steps; a default `deg paper` about 1.1·10⁹ (1.6·10⁹ with `--out`), which is
-/// why `deg paper` holds only what its options add to its defaults against this limit.
+/// takes 2.01·10⁵ steps. A command whose fixed defaults need more has a limit of its own
+/// ([`PAPER_WORK_LIMIT_STEPS`]), given with [`Work::within`].
 pub const WORK_LIMIT_STEPS: f64 = 1.0e9;
+
+/// `deg paper`'s own limit without `--force`: 2.5·10⁹ core steps. Its reproduction is fixed
+/// (every published number: the tables' 201 s runs on the reference, the η curves, with `--out`
+/// the 9 η maps): 1.07·10⁹ core steps at its defaults and 1.63·10⁹ with `--out`, more than
+/// [`WORK_LIMIT_STEPS`]. The limit holds the defaults with `--out` and about half again for a
+/// finer `--map-grid` or `--steps-per-cycle` (two to four minutes on two cores).
+pub const PAPER_WORK_LIMIT_STEPS: f64 = 2.5e9;
 
 /// The most core steps one run may take even with `--force`: 10¹² (a step counter in f64 stays
 /// exact and the run's clock t = k·dt keeps 4 significant digits of dt).
@@ -99,6 +110,9 @@ pub struct Work {
     pub what: String,
     /// What to change to ask for less ("use fewer points in --x/--y").
     pub change: String,
+    /// The most core steps allowed without `--force`: [`WORK_LIMIT_STEPS`] unless the
+    /// command has its own ([`Work::within`]).
+    pub limit: f64,
 }
 
 impl Work {
@@ -114,6 +128,16 @@ impl Work {
             runs,
             what: what.into(),
             change: change.into(),
+            limit: WORK_LIMIT_STEPS,
+        }
+    }
+
+    /// The same work held against the command's own limit `steps` (one of this module's
+    /// constants, listed in [`limits_table`]).
+    pub fn within(self, steps: f64) -> Work {
+        Work {
+            limit: steps,
+            ..self
         }
     }
 
@@ -152,7 +176,7 @@ pub fn rounded(x: f64) -> String {
     deg_sim::number::significant(x, 3)
 }
 
-/// Refuses `work` past [`WORK_LIMIT_STEPS`] (unless `--force`) or past [`HARD_LIMIT_STEPS`]
+/// Refuses `work` past its limit ([`WORK_LIMIT_STEPS`] or its command's own; unless `--force`) or past [`HARD_LIMIT_STEPS`]
 /// per run, naming the estimate, the limit and what to change.
 pub fn check_work(work: &Work) -> Result<(), HostError> {
     let total = work.total();
@@ -167,14 +191,15 @@ pub fn check_work(work: &Work) -> Result<(), HostError> {
             work.change
         )));
     }
-    if total <= WORK_LIMIT_STEPS || forced() {
+    if total <= work.limit || forced() {
         return Ok(());
     }
     Err(HostError::Usage(format!(
-        "{} would take {} core steps, more than the limit of {WORK_LIMIT_STEPS:e} (about {} \
+        "{} would take {} core steps, more than the limit of {:e} (about {} \
          min of the core at 100 ns per step): {}, or give --force to run it anyway",
         work.what,
         rounded(total),
+        work.limit,
         rounded(total * 1.0e-7 / 60.0),
         work.change
     )))

@@ -344,31 +344,19 @@ pub struct Reproduction {
 }
 
 /// The work of `deg paper` before any run, `work` core steps for everything registered (the
-/// tables on the reference, the curves and with `--out` the maps on the core). Its defaults are
-/// a fixed reproduction of about 10⁹ core steps (one to two minutes on two cores), so what is
-/// held against the work limit is what the options add to them.
-fn check_work(opts: &Options, work: f64) -> Result<(), HostError> {
-    use deg_scenario::preflight::{self, rounded, Work};
-    let defaults = Options {
-        out: opts.out.clone(),
-        ..Options::default()
-    };
-    let mut reg = Registry::default();
-    let _ = rows::register(&mut reg, &defaults);
-    if defaults.out.is_some() {
-        let _ = figures::register(&mut reg, &defaults);
-    }
-    let default_work = reg.work();
-    preflight::check_work(&Work::run(
-        work - default_work,
-        format!(
-            "deg paper's runs beyond its defaults ({} core steps in all, {} at the default \
-             --map-grid and --steps-per-cycle)",
-            rounded(work),
-            rounded(default_work)
-        ),
-        "lower --map-grid or --steps-per-cycle",
-    ))
+/// tables on the reference, the curves and with `--out` the maps on the core), held against its
+/// own limit, [`deg_scenario::preflight::PAPER_WORK_LIMIT_STEPS`]: its fixed defaults alone
+/// exceed the shared one.
+fn check_work(work: f64) -> Result<(), HostError> {
+    use deg_scenario::preflight::{self, Work, PAPER_WORK_LIMIT_STEPS};
+    preflight::check_work(
+        &Work::run(
+            work,
+            "deg paper's runs",
+            "lower --map-grid or --steps-per-cycle",
+        )
+        .within(PAPER_WORK_LIMIT_STEPS),
+    )
 }
 
 /// Computes the comparison (and with `opts.out` the figures and data files).
@@ -384,7 +372,7 @@ pub fn reproduce(opts: &Options, progress: &Progress) -> Result<Reproduction, Ho
     let mut reg = Registry::default();
     let row_ids = rows::register(&mut reg, opts);
     let figure_ids = opts.out.as_ref().map(|_| figures::register(&mut reg, opts));
-    check_work(opts, reg.work())?;
+    check_work(reg.work())?;
     let started = std::time::Instant::now();
     reg.compute(progress);
     let compute_s = started.elapsed().as_secs_f64();

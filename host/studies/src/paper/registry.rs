@@ -168,7 +168,7 @@ fn lambda_eval_cost(spec: &LambdaSpec) -> f64 {
 mod tests {
     use super::*;
     use crate::paper::{figures, rows, Options};
-    use deg_scenario::preflight::WORK_LIMIT_STEPS;
+    use deg_scenario::preflight::PAPER_WORK_LIMIT_STEPS;
 
     #[test]
     fn the_paper_s_work_is_estimated_before_any_run() {
@@ -187,17 +187,15 @@ mod tests {
         let all = reg.work();
         eprintln!("deg paper: {comparison:e} core steps, {all:e} with --out");
         assert!(all > comparison, "{all}");
-        // Finer curves cost more, in proportion to the steps per cycle.
+        // The defaults fit the paper's own limit, with --out too; finer curves cost more, in
+        // proportion to the steps per cycle, and 20× finer ones are past it.
+        assert!(all < PAPER_WORK_LIMIT_STEPS, "{all}");
         let mut fine = Registry::default();
         let finer = Options {
-            steps_per_cycle: 2000,
+            steps_per_cycle: 4000,
             ..Options::default()
         };
         let _ = rows::register(&mut fine, &finer);
-        assert!(
-            fine.work() > comparison + WORK_LIMIT_STEPS,
-            "{}",
-            fine.work()
-        );
+        assert!(fine.work() > PAPER_WORK_LIMIT_STEPS, "{}", fine.work());
     }
 }
