@@ -9,15 +9,15 @@
 #include <stdint.h>
 
 /**
- * 64-bit words of `deg_generator_t` (f32 models): 1 KiB, enough on every target the crate
+ * 64-bit words of `deg_generator_t` (f32 models): 1.25 KiB, enough on every target the crate
  * is built for (checked below at compile time).
  */
-#define DEG_GENERATOR_WORDS 128
+#define DEG_GENERATOR_WORDS 160
 
 /**
- * 64-bit words of `deg_generator_f64_t` (f64 models): 2 KiB.
+ * 64-bit words of `deg_generator_f64_t` (f64 models): 2.5 KiB.
  */
-#define DEG_GENERATOR_F64_WORDS 256
+#define DEG_GENERATOR_F64_WORDS 320
 
 /**
  * Largest number of Maxwell branches the C ABI builds (0: HYP; 1: VC and VE).

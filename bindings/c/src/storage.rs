@@ -66,11 +66,11 @@ impl Precision for f64 {
     const TAG: u32 = 0x6465_6708;
 }
 
-/// 64-bit words of `deg_generator_t` (f32 models): 1 KiB, enough on every target the crate
+/// 64-bit words of `deg_generator_t` (f32 models): 1.25 KiB, enough on every target the crate
 /// is built for (checked below at compile time).
-pub const DEG_GENERATOR_WORDS: usize = 128;
-/// 64-bit words of `deg_generator_f64_t` (f64 models): 2 KiB.
-pub const DEG_GENERATOR_F64_WORDS: usize = 256;
+pub const DEG_GENERATOR_WORDS: usize = 160;
+/// 64-bit words of `deg_generator_f64_t` (f64 models): 2.5 KiB.
+pub const DEG_GENERATOR_F64_WORDS: usize = 320;
 
 const _: () = assert!(size_of::<Stored<f32>>() <= DEG_GENERATOR_WORDS * 8);
 const _: () = assert!(size_of::<Stored<f64>>() <= DEG_GENERATOR_F64_WORDS * 8);
