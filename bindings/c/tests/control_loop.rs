@@ -33,7 +33,12 @@ fn build_and_run(name: &str, link: &[&str]) -> String {
         .status()
         .expect("run cc");
     assert!(status.success(), "cc failed on {}", src.display());
-    let out = Command::new(&exe).output().expect("run the example");
+    // Without cargo's LD_LIBRARY_PATH, which lists target/release/ ahead of the RUNPATH: a
+    // stale libdeg_c.so there would be loaded instead of the one in the deps folder built now.
+    let out = Command::new(&exe)
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+        .expect("run the example");
     let text = String::from_utf8_lossy(&out.stdout).into_owned();
     assert!(
         out.status.success(),
