@@ -130,8 +130,17 @@ fields! {
         DiodeSaturationCurrent {
             name: "circuit.diode.saturation_current_a", key: "circuit.diode_is_a",
             flag: "diode-is", group: "Circuit", symbol: "Is", unit: "A",
-            doc: "Diode saturation current (paper's NTE517 estimate: 0.1 µA).",
-            default: [0.1e-6], range: Range::POSITIVE, shape: Shape::Scalar,
+            doc: "Diode saturation current (paper's NTE517 estimate: 0.1 µA). At most 1 A: \
+                  silicon junction rectifiers have Is of 1e-15 … 1e-8 A, and Schottky ones, by \
+                  thermionic emission Is = A A** T² exp(−φB/vT) (Sze & Ng, Physics of \
+                  Semiconductor Devices, 3rd ed., §3.4; A** ≈ 110 A/(cm² K²) on n-Si), about \
+                  0.04 A for 1 cm² at a low 0.5 eV barrier and 300 K. Beyond, the node solve \
+                  cannot resolve the circuit's current beside Is: Is + i rounds to Is once i < \
+                  ε·Is (2.2e-16·Is in f64, 1.2e-7·Is in f32), and the diode's current and E_in \
+                  come out 0.",
+            default: [0.1e-6],
+            range: Range { lo: Bound::Exclusive(0.0), hi: Bound::Inclusive(1.0), expected: "in (0, 1] A" },
+            shape: Shape::Scalar,
             get: |p, _| Some(p.circuit.diode.saturation_current_a),
             set: |p, _, v| p.circuit.diode.saturation_current_a = v,
         }

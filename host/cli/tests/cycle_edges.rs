@@ -198,18 +198,23 @@ fn run_on_the_reference_warns_per_cycle_as_the_core_does() {
 
 #[test]
 fn energies_that_do_not_balance_fail_every_command() {
-    let s = sample();
+    let dir = tempfile::tempdir().unwrap();
+    let s = trace(dir.path(), 0.0).to_str().unwrap().to_string();
+    // The largest saturation current allowed, 1 A, on a 1 V battery: the diode's currents are
+    // below what Is + i resolves, so its current and E_in come out 0.
+    let weak = ["--diode-is", "1", "--battery", "1"];
     for args in [
-        vec!["cycle", "--diode-is", "1e300", "--format", "json"],
-        vec!["run", "--diode-is", "1e300", "--duration", "3"],
-        vec!["replay", &s, "--diode-is", "1e300", "--duration", "3"],
-        vec!["compare", "--diode-is", "1e300", "--window-start", "2"],
+        vec!["cycle", "--format", "json"],
+        vec!["run", "--duration", "3"],
+        vec!["replay", &s],
+        vec!["compare", "--window-start", "2"],
     ] {
+        let args = [&args[..], &weak[..]].concat();
         let out = deg(&args);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
         assert!(
-            err.contains("the energy balance does not close") && err.contains("--diode-is 1e300"),
+            err.contains("the energy balance does not close") && err.contains("--diode-is 1 A"),
             "{args:?}: {err}"
         );
         assert!(out.stdout.is_empty(), "{args:?}: wrote output");
@@ -221,7 +226,9 @@ fn a_sweep_point_whose_balance_does_not_close_fails_alone() {
     let out = deg(&[
         "sweep",
         "--x",
-        "diode-is=1e-7,1e300",
+        "diode-is=1e-7,1",
+        "--battery",
+        "1",
         "--window-start",
         "2",
         "--format",
@@ -231,7 +238,7 @@ fn a_sweep_point_whose_balance_does_not_close_fails_alone() {
     let csv = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
-        err.contains("1e300") && err.contains("energy balance"),
+        err.contains("--diode-is 1 A") && err.contains("energy balance"),
         "{err}"
     );
     assert_eq!(csv.lines().count(), 3, "{csv}");

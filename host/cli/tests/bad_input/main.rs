@@ -9,6 +9,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod bounds;
 mod calibration;
 mod flags;
 mod numeric_edges;
