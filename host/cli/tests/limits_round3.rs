@@ -26,6 +26,27 @@ fn refused(out: &std::process::Output, needles: &[&str], file: Option<&Path>) ->
     err
 }
 
+/// A request refused before any work: `args` run in the test's directory, refused with every
+/// one of `needles` ([`refused`]), and the output `out` (relative to that directory) not written.
+struct Refusal<'a> {
+    args: &'a [&'a str],
+    needles: &'a [&'a str],
+    out: Option<&'a str>,
+}
+
+/// Runs every case of `cases` in `dir` and checks its refusal.
+fn refuse_all(dir: &Path, cases: &[Refusal]) {
+    for c in cases {
+        let out = deg_in(dir, c.args);
+        refused(&out, c.needles, c.out.map(|f| dir.join(f)).as_deref());
+    }
+}
+
+/// [`refuse_all`] in a fresh directory.
+fn refuse(cases: &[Refusal]) {
+    refuse_all(tempfile::tempdir().unwrap().path(), cases);
+}
+
 /// An input error: exit 1, `path:line:` and every `needles` in stderr, nothing on stdout.
 fn input_error(out: &std::process::Output, at: &str, needles: &[&str]) -> String {
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
@@ -44,47 +65,44 @@ fn input_error(out: &std::process::Output, at: &str, needles: &[&str]) -> String
 
 #[test]
 fn a_long_run_on_the_reference_is_refused_by_its_solver_steps() {
-    let dir = tempfile::tempdir().unwrap();
-    // 4·10⁵ s at 20 steps per cycle is 8·10⁶ core steps, within the limit on the core; the
-    // reference's 1.04·10⁸ solver steps at 11 core steps each are not.
-    let args = [
-        "run",
-        "--engine",
-        "reference",
-        "--duration",
-        "400000",
-        "--steps-per-cycle",
-        "20",
-        "--out",
-        "r.csv",
-    ];
-    let out = deg_in(dir.path(), &args);
-    refused(
-        &out,
-        &[
-            "on the reference (1.04e8 solver steps at rtol 1e-8, 11 core steps each)",
-            "would take 1.14e9 core steps",
-            "loosen --rtol",
-            "--force",
-        ],
-        Some(&dir.path().join("r.csv")),
-    );
-    // `deg cycle` far out on the reference, the same estimate.
-    let out = deg_in(
-        dir.path(),
-        &["cycle", "--engine", "reference", "--window-start", "400000"],
-    );
-    refused(&out, &["solver steps", "limit of 1e9"], None);
+    refuse(&[
+        // 4·10⁵ s at 20 steps per cycle is 8·10⁶ core steps, within the limit on the core; the
+        // reference's 1.04·10⁸ solver steps at 11 core steps each are not.
+        Refusal {
+            args: &[
+                "run",
+                "--engine",
+                "reference",
+                "--duration",
+                "400000",
+                "--steps-per-cycle",
+                "20",
+                "--out",
+                "r.csv",
+            ],
+            needles: &[
+                "on the reference (1.04e8 solver steps at rtol 1e-8, 11 core steps each)",
+                "would take 1.14e9 core steps",
+                "loosen --rtol",
+                "--force",
+            ],
+            out: Some("r.csv"),
+        },
+        // `deg cycle` far out on the reference, the same estimate.
+        Refusal {
+            args: &["cycle", "--engine", "reference", "--window-start", "400000"],
+            needles: &["solver steps", "limit of 1e9"],
+            out: None,
+        },
+    ]);
 }
 
 #[test]
 fn a_tighter_rtol_raises_the_reference_estimate() {
-    let dir = tempfile::tempdir().unwrap();
     // 2·10⁵ periods: 5.2·10⁷ solver steps at 1e-8 (within the limit, not run here), ×4.25 at
     // 1e-12 (past it).
-    let out = deg_in(
-        dir.path(),
-        &[
+    refuse(&[Refusal {
+        args: &[
             "cycle",
             "--engine",
             "reference",
@@ -93,17 +111,16 @@ fn a_tighter_rtol_raises_the_reference_estimate() {
             "--rtol",
             "1e-12",
         ],
-    );
-    refused(&out, &["2.21e8 solver steps at rtol 1e-12"], None);
+        needles: &["2.21e8 solver steps at rtol 1e-12"],
+        out: None,
+    }]);
 }
 
 #[test]
 fn a_sweep_on_the_reference_counts_its_solver_steps_per_point() {
-    let dir = tempfile::tempdir().unwrap();
     // 2000 points of 201 periods: 4.02·10⁸ core steps on the core, 1.15·10⁹ on the reference.
-    let out = deg_in(
-        dir.path(),
-        &[
+    refuse(&[Refusal {
+        args: &[
             "sweep",
             "--engine",
             "reference",
@@ -112,107 +129,100 @@ fn a_sweep_on_the_reference_counts_its_solver_steps_per_point() {
             "--out",
             "s.csv",
         ],
-    );
-    refused(
-        &out,
-        &["the sweep's 2000 points", "1.15e9 core steps"],
-        Some(&dir.path().join("s.csv")),
-    );
+        needles: &["the sweep's 2000 points", "1.15e9 core steps"],
+        out: Some("s.csv"),
+    }]);
 }
 
 #[test]
 fn compare_counts_the_core_and_the_reference() {
     let dir = tempfile::tempdir().unwrap();
-    let out = deg_in(
-        dir.path(),
-        &[
-            "compare",
-            "--window-start",
-            "400000",
-            "--steps-per-cycle",
-            "20",
-            "--out",
-            "c.json",
-        ],
-    );
-    refused(
-        &out,
-        &[
-            "the comparison (1 core run(s) of 8000000 steps, then the run on the reference",
-            "1.15e9 core steps",
-        ],
-        Some(&dir.path().join("c.json")),
-    );
-    // On a trace the core runs twice (the cycles are detected first): 2 × 6.7·10⁸ steps.
     std::fs::write(
         dir.path().join("t.csv"),
         "time_s,stretch\n0,2.5\n0.5,3.5\n1,2.5\n1.5,3.5\n2,2.5\n",
     )
     .unwrap();
-    let out = deg_in(dir.path(), &["compare", "t.csv", "--dt", "3e-9"]);
-    refused(
-        &out,
-        &["2 core run(s) of 6.67e8 steps", "limit of 1e9"],
-        None,
+    refuse_all(
+        dir.path(),
+        &[
+            Refusal {
+                args: &[
+                    "compare",
+                    "--window-start",
+                    "400000",
+                    "--steps-per-cycle",
+                    "20",
+                    "--out",
+                    "c.json",
+                ],
+                needles: &[
+                    "the comparison (1 core run(s) of 8000000 steps, then the run on the reference",
+                    "1.15e9 core steps",
+                ],
+                out: Some("c.json"),
+            },
+            // On a trace the core runs twice (the cycles are detected first): 2 × 6.7·10⁸ steps.
+            Refusal {
+                args: &["compare", "t.csv", "--dt", "3e-9"],
+                needles: &["2 core run(s) of 6.67e8 steps", "limit of 1e9"],
+                out: None,
+            },
+        ],
     );
 }
 
 #[test]
 fn trace_rows_and_strides_are_estimated() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("w.csv");
-    // 8·10⁷ rows at 13 core steps each: past the work limit, lifted by --force (not run).
-    let out = deg_in(
-        dir.path(),
-        &[
-            "trace",
-            "waves",
-            "--duration",
-            "1e6",
-            "--sample",
-            "0.0125",
-            "--out",
-            "w.csv",
-        ],
-    );
-    refused(
-        &out,
-        &[
-            "the waves trace (8e7 rows at 13 core steps each)",
-            "--force",
-        ],
-        Some(&file),
-    );
-    // Past 10⁸ rows, even with --force.
-    let out = deg_in(
-        dir.path(),
-        &[
-            "--force",
-            "trace",
-            "heel",
-            "--duration",
-            "2e6",
-            "--out",
-            "w.csv",
-        ],
-    );
-    refused(&out, &["2e8 rows", "even with --force"], Some(&file));
-    // A cadence that asks for 10⁹ strides before the first row.
-    let out = deg_in(
-        dir.path(),
-        &[
-            "--force",
-            "trace",
-            "heel",
-            "--duration",
-            "100",
-            "--cadence",
-            "1e7",
-            "--out",
-            "w.csv",
-        ],
-    );
-    refused(&out, &["1e9 strides", "lower --cadence"], Some(&file));
+    refuse(&[
+        // 8·10⁷ rows at 13 core steps each: past the work limit, lifted by --force (not run).
+        Refusal {
+            args: &[
+                "trace",
+                "waves",
+                "--duration",
+                "1e6",
+                "--sample",
+                "0.0125",
+                "--out",
+                "w.csv",
+            ],
+            needles: &[
+                "the waves trace (8e7 rows at 13 core steps each)",
+                "--force",
+            ],
+            out: Some("w.csv"),
+        },
+        // Past 10⁸ rows, even with --force.
+        Refusal {
+            args: &[
+                "--force",
+                "trace",
+                "heel",
+                "--duration",
+                "2e6",
+                "--out",
+                "w.csv",
+            ],
+            needles: &["2e8 rows", "even with --force"],
+            out: Some("w.csv"),
+        },
+        // A cadence that asks for 10⁹ strides before the first row.
+        Refusal {
+            args: &[
+                "--force",
+                "trace",
+                "heel",
+                "--duration",
+                "100",
+                "--cadence",
+                "1e7",
+                "--out",
+                "w.csv",
+            ],
+            needles: &["1e9 strides", "lower --cadence"],
+            out: Some("w.csv"),
+        },
+    ]);
 }
 
 /// A tensile data file of `rows` samples at one strain rate.
@@ -228,47 +238,43 @@ fn tensile_rows(rows: usize) -> String {
 fn a_fit_past_the_limit_is_refused_before_its_first_evaluation() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("t.csv"), tensile_rows(100_000)).unwrap();
-    let toml = dir.path().join("m.toml");
-    let out = deg_in(
-        dir.path(),
-        &[
-            "calibrate",
-            "mechanical",
-            "--data",
-            "t.csv",
-            "--out",
-            "m.toml",
-        ],
-    );
-    refused(
-        &out,
-        &[
-            "the mechanical fit's up to 9624 evaluations",
-            "use fewer samples or --branches",
-            "--force",
-        ],
-        Some(&toml),
-    );
     let mut text = String::from("stretch,eps_r\n");
     for i in 0..100_000 {
         text.push_str(&format!("{},{}\n", 1.0 + i as f64 * 1e-5, 6.0));
     }
     std::fs::write(dir.path().join("p.csv"), text).unwrap();
-    let out = deg_in(
+    refuse_all(
         dir.path(),
         &[
-            "calibrate",
-            "permittivity",
-            "--data",
-            "p.csv",
-            "--plot",
-            "p",
+            Refusal {
+                args: &[
+                    "calibrate",
+                    "mechanical",
+                    "--data",
+                    "t.csv",
+                    "--out",
+                    "m.toml",
+                ],
+                needles: &[
+                    "the mechanical fit's up to 9624 evaluations",
+                    "use fewer samples or --branches",
+                    "--force",
+                ],
+                out: Some("m.toml"),
+            },
+            Refusal {
+                args: &[
+                    "calibrate",
+                    "permittivity",
+                    "--data",
+                    "p.csv",
+                    "--plot",
+                    "p",
+                ],
+                needles: &["the permittivity fit's up to 12030 evaluations", "1.2e9"],
+                out: Some("p.svg"),
+            },
         ],
-    );
-    refused(
-        &out,
-        &["the permittivity fit's up to 12030 evaluations", "1.2e9"],
-        Some(&dir.path().join("p.svg")),
     );
 }
 
@@ -343,26 +349,23 @@ fn a_sweep_part_with_a_long_line_is_refused_at_its_line() {
 
 #[test]
 fn paper_is_held_against_its_own_limit() {
-    let dir = tempfile::tempdir().unwrap();
-    // 20× the default steps per cycle: the curves alone take about 4.9e9 core steps, past
-    // deg paper's own 2.5e9 (its defaults, 1.07e9 and 1.63e9 with --out, fit under it).
-    let out = deg_in(dir.path(), &["paper", "--steps-per-cycle", "4000"]);
-    refused(
-        &out,
-        &[
-            "deg paper's runs would take",
-            "limit of 2.5e9",
-            "lower --map-grid or --steps-per-cycle",
-            "--force",
-        ],
-        None,
-    );
-    let maps = dir.path().join("maps");
-    let grid = ["paper", "--out", "maps", "--map-grid", "60x60"];
-    let out = deg_in(dir.path(), &grid);
-    refused(
-        &out,
-        &["the η maps' 32400 points", "limit of 2.5e9"],
-        Some(&maps),
-    );
+    refuse(&[
+        // 20× the default steps per cycle: the curves alone take about 4.9e9 core steps, past
+        // deg paper's own 2.5e9 (its defaults, 1.07e9 and 1.63e9 with --out, fit under it).
+        Refusal {
+            args: &["paper", "--steps-per-cycle", "4000"],
+            needles: &[
+                "deg paper's runs would take",
+                "limit of 2.5e9",
+                "lower --map-grid or --steps-per-cycle",
+                "--force",
+            ],
+            out: None,
+        },
+        Refusal {
+            args: &["paper", "--out", "maps", "--map-grid", "60x60"],
+            needles: &["the η maps' 32400 points", "limit of 2.5e9"],
+            out: Some("maps"),
+        },
+    ]);
 }

@@ -15,6 +15,8 @@ use deg_sim::HostError;
 use deg_studies::sweep::{parse_axis, Param};
 use std::path::Path;
 
+mod support;
+
 fn command() -> Command {
     ScenarioArgs::augment_args(Command::new("deg"))
 }
@@ -203,21 +205,11 @@ fn run_settings_out_of_range_are_refused_with_the_registry_range() {
 
 #[test]
 fn docs_cli_table_is_generated_from_the_registry() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/cli.md");
-    let docs = std::fs::read_to_string(&path).unwrap();
-    let (begin, end) = ("<!-- registry:begin -->\n", "<!-- registry:end -->");
-    let start = docs.find(begin).expect("begin marker") + begin.len();
-    let stop = docs.find(end).expect("end marker");
-    let table = markdown_table();
-    if std::env::var_os("DEG_UPDATE_DOCS").is_some() {
-        let updated = format!("{}{table}{}", &docs[..start], &docs[stop..]);
-        std::fs::write(&path, updated).unwrap();
-        return;
-    }
-    assert_eq!(
-        &docs[start..stop],
-        table,
-        "docs/cli.md is stale: run DEG_UPDATE_DOCS=1 cargo test --release -p deg-host --test registry"
+    support::generated_section(
+        "docs/cli.md",
+        "registry",
+        &markdown_table(),
+        "DEG_UPDATE_DOCS=1 cargo test --release -p deg-host --test registry",
     );
 }
 

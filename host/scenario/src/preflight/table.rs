@@ -1,6 +1,6 @@
 //! The table of docs/cli.md's "Limits before work": per command, what is estimated and the
-//! limit it is held against, with the limits read from this module's constants (a test keeps
-//! the docs' copy equal to it).
+//! limit it is held against, with the limits read from this module's constants (deg-host's
+//! `limits_table` test keeps the docs' copy equal to it).
 
 use super::{HARD_LIMIT_STEPS, MAX_TRACE_ROWS, PAPER_WORK_LIMIT_STEPS, WORK_LIMIT_STEPS};
 
@@ -115,25 +115,5 @@ mod tests {
         assert_eq!(power(1e9), "10⁹");
         assert_eq!(power(1e12), "10¹²");
         assert_eq!(power(2.5e9), "2.5·10⁹");
-    }
-
-    #[test]
-    fn docs_cli_limits_table_is_generated_from_the_limits() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/cli.md");
-        let docs = std::fs::read_to_string(&path).unwrap();
-        let (begin, end) = ("<!-- limits:begin -->\n", "<!-- limits:end -->");
-        let start = docs.find(begin).expect("begin marker") + begin.len();
-        let stop = docs.find(end).expect("end marker");
-        let table = limits_table();
-        if std::env::var_os("DEG_UPDATE_DOCS").is_some() {
-            let updated = format!("{}{table}{}", &docs[..start], &docs[stop..]);
-            std::fs::write(&path, updated).unwrap();
-            return;
-        }
-        assert_eq!(
-            &docs[start..stop],
-            table,
-            "docs/cli.md is stale: run DEG_UPDATE_DOCS=1 cargo test --release -p deg-scenario --lib limits_table"
-        );
     }
 }
