@@ -42,7 +42,7 @@ class ModelParameters(TypedDict, total=False):
     rext_ohm: float
     """Load resistance (paper: 0.1 GΩ in the tables). [Ω] (finite and > 0; default 100000000.0)"""
     diode_is_a: float
-    """Diode saturation current (paper's NTE517 estimate: 0.1 µA). [A] (finite and > 0; default 1e-07)"""
+    """Diode saturation current (paper's NTE517 estimate: 0.1 µA). At most 1 A: silicon junction rectifiers have Is of 1e-15 … 1e-8 A, and Schottky ones, by thermionic emission Is = A A** T² exp(−φB/vT) (Sze & Ng, Physics of Semiconductor Devices, 3rd ed., §3.4; A** ≈ 110 A/(cm² K²) on n-Si), about 0.04 A for 1 cm² at a low 0.5 eV barrier and 300 K. Beyond, the node solve cannot resolve the circuit's current beside Is: Is + i rounds to Is once i < ε·Is (2.2e-16·Is in f64, 1.2e-7·Is in f32), and the diode's current and E_in come out 0. [A] (in (0, 1] A; default 1e-07)"""
     diode_n: float
     """Diode ideality factor (paper: 1). [–] (finite and > 0; default 1.0)"""
     diode_vt_v: float
