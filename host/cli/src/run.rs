@@ -179,7 +179,7 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         excitation: case.excitation(),
         dt_s: dt,
         steps,
-        windows: vec![],
+        windows: whole_run_window(&case, steps),
         grids,
         cycles: true,
     };
@@ -213,6 +213,20 @@ pub fn execute(a: &RunArgs) -> Result<(), HostError> {
         )?;
     }
     Ok(())
+}
+
+/// On the reference, one energy window over the whole run, so that the reference's own
+/// energies go through the balance check (the core checks its detected cycles; the reference has
+/// no detector). It adds no stop to the solver: the run starts at 0 and stops at its end anyway,
+/// so the time series is the same.
+fn whole_run_window(case: &Case, steps: u64) -> Vec<StepRange> {
+    match case.scenario.engine {
+        deg_scenario::settings::Engine::Core => vec![],
+        deg_scenario::settings::Engine::Reference => vec![StepRange {
+            start: 0,
+            end: steps,
+        }],
+    }
 }
 
 /// The cycles a run's per-cycle warnings read, on either engine: the core's detector's
