@@ -228,7 +228,8 @@ fn non_finite(
     }
 }
 
-/// Checks everything a run returns (samples, windows, cycles) for NaN and ±∞.
+/// Checks everything a run returns (windows, cycles, samples, then the unfinished cycles) for
+/// NaN and ±∞.
 pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersError> {
     for (i, w) in outcome.windows.iter().enumerate() {
         if let Some((name, v)) = energy_cells(w).into_iter().find(|c| !c.1.is_finite()) {
@@ -238,12 +239,7 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
             }));
         }
     }
-    for c in outcome
-        .cycles
-        .iter()
-        .chain(&outcome.head)
-        .chain(&outcome.open_cycle)
-    {
+    for c in &outcome.cycles {
         if let Some((name, v)) = cycle_cells(c).find(|c| !c.1.is_finite()) {
             return Err(non_finite(spec, name, v, || {
                 format!("the cycle starting at {} s", derived(c.start_s))
@@ -262,6 +258,14 @@ pub fn check_outcome(outcome: &Outcome, spec: &ModelSpec) -> Result<(), NumbersE
         if let Some((name, v)) = bad {
             return Err(non_finite(spec, name, v, || {
                 format!("the state at t = {} s", derived(s.t))
+            }));
+        }
+    }
+    // The unfinished cycles last: a state that is not finite is named before the sums over it.
+    for c in outcome.head.iter().chain(&outcome.open_cycle) {
+        if let Some((name, v)) = cycle_cells(c).find(|c| !c.1.is_finite()) {
+            return Err(non_finite(spec, name, v, || {
+                format!("the partial cycle starting at {} s", derived(c.start_s))
             }));
         }
     }
