@@ -1,6 +1,7 @@
 //! The core run's unfinished cycles, read from the model at the end of the run: the same
 //! energies as an energy window over the same steps of a second run, to rounding.
 
+use deg_core::Energies;
 use deg_sim::core_run;
 use deg_sim::engine::Precision;
 use deg_sim::model::{ModelSpec, PaperModel};
@@ -44,34 +45,33 @@ fn the_open_cycle_is_the_window_after_the_last_minimum() {
             &Progress::hidden(),
         );
         let w = two.unwrap().windows[0];
-        // The window subtracts what the closing cycle held at its mark, so it carries that
-        // cycle's rounding: 16 ulps of the cycle's and the window's magnitudes.
-        let eps = match precision {
-            Precision::F64 => f64::EPSILON,
-            Precision::F32 => f32::EPSILON as f64,
-        };
-        let c = &last.energies;
-        for (name, a, b, held) in [
-            ("e_in", open.energies.e_in, w.e_in, c.e_in),
-            ("e_out", open.energies.e_out, w.e_out, c.e_out),
-            ("e_c", open.energies.e_c, w.e_c, c.e_c),
-            ("w_mech", open.energies.w_mech, w.w_mech, c.w_mech),
-            (
-                "d_viscous",
-                open.energies.d_viscous,
-                w.d_viscous,
-                c.d_viscous,
-            ),
-        ] {
-            assert!(b.abs() > 0.0, "{name}");
-            assert!(
-                (a - b).abs() <= 16.0 * eps * (b.abs() + held.abs()),
-                "{precision:?} {name}: {a} against the window's {b}"
-            );
-        }
+        agree(precision, &open.energies, &w, &last.energies);
         assert!(
             one.head.is_none(),
             "the paper's drive starts at its minimum"
+        );
+    }
+}
+
+/// The open cycle's energies `open` against the window's `w`, J. The window subtracts what the
+/// closing cycle (`c`) held at its mark, so it carries that cycle's rounding: 16 ulps of the
+/// cycle's and the window's magnitudes.
+fn agree(precision: Precision, open: &Energies<f64>, w: &Energies<f64>, c: &Energies<f64>) {
+    let eps = match precision {
+        Precision::F64 => f64::EPSILON,
+        Precision::F32 => f32::EPSILON as f64,
+    };
+    for (name, a, b, held) in [
+        ("e_in", open.e_in, w.e_in, c.e_in),
+        ("e_out", open.e_out, w.e_out, c.e_out),
+        ("e_c", open.e_c, w.e_c, c.e_c),
+        ("w_mech", open.w_mech, w.w_mech, c.w_mech),
+        ("d_viscous", open.d_viscous, w.d_viscous, c.d_viscous),
+    ] {
+        assert!(b.abs() > 0.0, "{name}");
+        assert!(
+            (a - b).abs() <= 16.0 * eps * (b.abs() + held.abs()),
+            "{precision:?} {name}: {a} against the window's {b}"
         );
     }
 }
