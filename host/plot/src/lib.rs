@@ -10,6 +10,7 @@ mod decimate;
 pub mod figure;
 pub mod files;
 pub mod heatmap;
+mod joins;
 mod legend;
 mod lines;
 mod naming;

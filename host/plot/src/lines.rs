@@ -3,6 +3,7 @@
 
 use crate::decimate::envelope;
 use crate::figure::{Axis, DrawResult};
+use crate::joins::pieces;
 use deg_sim::error::DrawError;
 use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
@@ -63,7 +64,8 @@ fn segments(line: &Line, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
 }
 
 /// Draws lines into a chart context; a long series whose x increases is decimated to its
-/// min/max envelope per pixel column of the plotting area ([`envelope`]).
+/// min/max envelope per pixel column of the plotting area ([`envelope`]), and a line is broken
+/// where it turns back almost on itself ([`pieces`]), so that its stroke stays in its panel.
 pub fn draw_lines<'a, DB: DrawingBackend + 'a, X, Y>(
     ctx: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     lines: &[Line],
@@ -75,18 +77,31 @@ where
     Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let columns = ctx.plotting_area().dim_in_pixel().0 as usize;
+    // The pixels plotters strokes: a point off the area is moved to its edge (plotters
+    // truncates every element's points to the area it is drawn on).
+    let (xs, ys) = ctx.plotting_area().get_pixel_range();
     for line in lines {
         let color = line.color;
         let style = ShapeStyle::from(&color).stroke_width(2);
         for seg in segments(line, x, y) {
             let seg = envelope(&seg, columns);
-            match line.stroke {
-                Stroke::Solid => ctx.draw_series(LineSeries::new(seg.clone(), style)),
-                Stroke::Dashed => ctx.draw_series(DashedLineSeries::new(seg.clone(), 8, 5, style)),
-                Stroke::Dotted => ctx.draw_series(DashedLineSeries::new(seg.clone(), 2, 4, style)),
-                Stroke::Points => ctx.draw_series(std::iter::empty::<PathElement<(f64, f64)>>()),
+            let pixels: Vec<_> = seg
+                .iter()
+                .map(|p| {
+                    let (a, b) = ctx.backend_coord(p);
+                    (a.clamp(xs.start, xs.end), b.clamp(ys.start, ys.end))
+                })
+                .collect();
+            for range in pieces(&pixels) {
+                let piece = seg[range].to_vec();
+                match line.stroke {
+                    Stroke::Solid => ctx.draw_series(LineSeries::new(piece, style)),
+                    Stroke::Dashed => ctx.draw_series(DashedLineSeries::new(piece, 8, 5, style)),
+                    Stroke::Dotted => ctx.draw_series(DashedLineSeries::new(piece, 2, 4, style)),
+                    Stroke::Points => break,
+                }
+                .map_err(DrawError::from_backend)?;
             }
-            .map_err(DrawError::from_backend)?;
             if line.markers || line.stroke == Stroke::Points {
                 ctx.draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))
                     .map_err(DrawError::from_backend)?;
