@@ -47,7 +47,12 @@ proptest! {
         let back: f64 = text.parse().unwrap();
         prop_assert_eq!(back, round_significant(x, d));
         if x != 0.0 && back != 0.0 {
-            prop_assert!(((back - x) / x).abs() <= 0.5 * 10f64.powi(1 - d as i32) * (1.0 + 1e-12));
+            // The decimal rounding is within half a unit of the d-th digit, 0.5·10^(1−d)
+            // relative; reading the decimal back rounds once more, to the nearest f64, within
+            // ε/2 of |back| (≤ ε of |x|). At d ≥ 16 the second term is not negligible
+            // (1.1010952023679945e232 at d = 16: 5.009e-16 against 5e-16).
+            let bound = 0.5 * 10f64.powi(1 - d as i32) * (1.0 + 1e-12) + f64::EPSILON;
+            prop_assert!(((back - x) / x).abs() <= bound);
         }
         let mantissa = text.split('e').next().unwrap();
         let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
@@ -101,4 +106,15 @@ fn the_examples_of_the_rule() {
     assert_eq!(trimmed(-0.0001, 3), "0");
     assert_eq!(trimmed(2.5e9, 3), "2.5e9");
     assert_eq!(trimmed(100.0, 2), "100");
+}
+
+/// The case that showed the read-back's rounding: rounded to 16 digits and read back, it is
+/// 5.009e-16 from x, beyond half a unit of the 16th digit (5e-16) and within the bound above.
+#[test]
+fn sixteen_digits_read_back_within_the_decimal_and_binary_roundings() {
+    let x = 1.1010952023679945e232;
+    let back: f64 = significant(x, 16).parse().unwrap();
+    let error = ((back - x) / x).abs();
+    assert!(error > 5e-16, "{error:e}");
+    assert!(error <= 5e-16 * (1.0 + 1e-12) + f64::EPSILON, "{error:e}");
 }
