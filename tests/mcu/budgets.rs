@@ -5,18 +5,19 @@ use crate::records::{get, line_with, number};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
-/// start from its closed-form bounds, VE's carried arctangent and the single range tests
-/// (`budget` image: HYP 574.1 / 1045, VC 679.6 / 1164, VE 732.0 / 1209; BENCHMARKS.md has the
+/// start from its closed-form bounds, VE's carried arctangent, the single range tests and the
+/// margins from the step's own stresses (`budget` image: HYP 567.9 / 1015, VC 675.1 / 1126,
+/// VE 727.5 / 1171; BENCHMARKS.md has the
 /// figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 592, 1098), ("VC", 701, 1223), ("VE", 754, 1270)];
+    [("HYP", 585, 1066), ("VC", 696, 1183), ("VE", 750, 1230)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
 const TARGETS: [(&str, u32); 3] = [("HYP", 330), ("VC", 420), ("VE", 450)];
 
-/// Stack one step may use, bytes (measured: 312 B HYP, 336 B VC and VE).
+/// Stack one step may use, bytes (measured: 304 B HYP, 328 B VC and VE).
 const STACK_BUDGET: usize = 512;
 
 #[test]
