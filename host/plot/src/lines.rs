@@ -65,7 +65,8 @@ fn segments(line: &Line, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
 
 /// Draws lines into a chart context; a long series whose x increases is decimated to its
 /// min/max envelope per pixel column of the plotting area ([`envelope`]), and a line is broken
-/// where it turns back almost on itself ([`pieces`]), so that its stroke stays in its panel.
+/// where it turns back almost on itself (`joins::pieces`: plotters joins a wide line's segments
+/// without limiting the inner corner), so that its stroke stays in its panel.
 pub fn draw_lines<'a, DB: DrawingBackend + 'a, X, Y>(
     ctx: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     lines: &[Line],
