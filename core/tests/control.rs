@@ -3,29 +3,15 @@
 
 use deg_core::{max_replays, StretchMemory};
 use deg_core::{
-    Breakdown, ControlFlags, ControlSettings, Controller, Decision, Generator, InitialState,
-    Params, StepInput,
+    ControlFlags, ControlSettings, Controller, Decision, Generator, InitialState, StepInput,
 };
 
-const STEP_S: f64 = 1e-3;
-const M: usize = 64;
-const E_B: f64 = 100.0e6;
+mod support;
+use support::{beating_drive as drive, params, STEP_S};
 
-/// λ = 3 − a(t) cos(2π t/T): a steady cosine when `beat` = 0, else a stroke that swells and
-/// ebbs between 0.5 ∓ `beat` over `beat_period_s`.
-fn drive(t: f64, period_s: f64, beat: f64) -> f64 {
-    let a = 0.5 + beat * (core::f64::consts::TAU * t / 37.0).sin();
-    3.0 - a * (core::f64::consts::TAU * t / period_s).cos()
-}
+const M: usize = 64;
 
 type Ctl = Controller<f64, M>;
-
-/// The paper's VE model with a constant breakdown strength E_B.
-fn params() -> Params<f64, 1> {
-    let mut p = Params::<f64, 1>::paper_ve();
-    p.options.breakdown = Breakdown::constant(E_B);
-    p
-}
 
 /// Runs `seconds` of `stretch(t)` with the controller in the loop; returns its decisions at the
 /// boundaries (not the crest revisions, core/tests/control_crest.rs) with the realised ΔE and

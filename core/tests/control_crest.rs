@@ -4,26 +4,14 @@
 //! error of the fall's prediction.
 
 use deg_core::{
-    max_replays, Breakdown, ControlFlags, ControlSettings, Controller, Decision, Generator,
-    InitialState, Params, StepInput,
+    max_replays, ControlFlags, ControlSettings, Controller, Decision, Generator, InitialState,
+    StepInput,
 };
 
-const STEP_S: f64 = 1e-3;
+mod support;
+use support::{beating_drive as drive, params, STEP_S};
+
 const M: usize = 64;
-
-/// λ = 3 − a(t) cos(2π t/T): a steady cosine when `beat` = 0, else a stroke that swells and
-/// ebbs between 0.5 ∓ `beat` over 37 s.
-fn drive(t: f64, period_s: f64, beat: f64) -> f64 {
-    let a = 0.5 + beat * (core::f64::consts::TAU * t / 37.0).sin();
-    3.0 - a * (core::f64::consts::TAU * t / period_s).cos()
-}
-
-/// The paper's VE model with a constant breakdown strength of 100 MV/m.
-fn params() -> Params<f64, 1> {
-    let mut p = Params::<f64, 1>::paper_ve();
-    p.options.breakdown = Breakdown::constant(100.0e6);
-    p
-}
 
 /// One crest revision and what followed it until the boundary: the realised ΔE + Δ(½Q²/C) of
 /// the fall (J, the objective the revision predicted) and its peak E/E_B.

@@ -2,21 +2,11 @@
 //! switches to the drain load during the fall.
 
 use deg_core::{
-    Breakdown, ControlSettings, Controller, Flags, Generator, InitialState, ParamField, Params,
-    StepInput,
+    ControlSettings, Controller, Flags, Generator, InitialState, ParamField, StepInput,
 };
 
-const STEP_S: f64 = 1e-3;
-
-fn params() -> Params<f64, 1> {
-    let mut p = Params::<f64, 1>::paper_ve();
-    p.options.breakdown = Breakdown::constant(100.0e6);
-    p
-}
-
-fn drive(t: f64) -> f64 {
-    3.0 - 0.6 * (core::f64::consts::TAU * t / 4.0).cos()
-}
+mod support;
+use support::{deep_drive as drive, params, STEP_S};
 
 #[test]
 fn a_load_set_before_the_first_step_runs_as_one_built_with_it() {

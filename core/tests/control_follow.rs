@@ -1,21 +1,10 @@
 //! The battery follows the membrane down while the load guard drains: the diode stays blocked
 //! and the drain takes the charge below the decided voltage's.
 
-use deg_core::{
-    Breakdown, ControlSettings, Controller, Flags, Generator, InitialState, Params, StepInput,
-};
+use deg_core::{ControlSettings, Controller, Flags, Generator, InitialState, StepInput};
 
-const STEP_S: f64 = 1e-3;
-
-fn params() -> Params<f64, 1> {
-    let mut p = Params::<f64, 1>::paper_ve();
-    p.options.breakdown = Breakdown::constant(100.0e6);
-    p
-}
-
-fn drive(t: f64) -> f64 {
-    3.0 - 0.6 * (core::f64::consts::TAU * t / 4.0).cos()
-}
+mod support;
+use support::{deep_drive as drive, params, STEP_S};
 
 /// On `drive` with the decided voltage held at 4 kV (a ramp of 1 V a cycle, no room above
 /// for a revision) and the lowest voltage 100 V: while the drain load applies the diode never
