@@ -7,8 +7,8 @@ use crate::records::{get, line_with, number};
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
 /// start from its closed-form bounds, VE's carried arctangent, the single range tests and the
 /// margins from the step's own stresses (`budget` image: HYP 567.9 / 1015, VC 675.1 / 1126,
-/// VE 727.5 / 1171; BENCHMARKS.md has the
-/// figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
+/// VE 727.5 / 1171; docs/benchmarks-history.md has
+/// the figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
     [("HYP", 585, 1066), ("VC", 696, 1183), ("VE", 750, 1230)];
