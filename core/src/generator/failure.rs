@@ -111,8 +111,9 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let field_ratio = field * self.breakdown_update(kin0, kin1);
         let instability = self.instability_from_stress(kin1, lv1, inv_lv1, q_phi, s1);
         self.instability = instability;
+        let min_stress = s1.min(s2);
         let extremes = StepExtremes {
-            min_stress_pa: s1.min(s2),
+            min_stress_pa: min_stress,
             field_v_per_m: field,
             field_ratio,
             instability,
@@ -123,13 +124,12 @@ impl<T: Real, const N: usize> Generator<T, N> {
             field_ratio,
             instability,
             kin1.stretch,
-            s1,
-            s2,
+            (s1, s2, min_stress),
         );
         (extremes, flags)
     }
 
-    /// The state flags of a step's end: CONDUCTING (φD > 0) and FIELD_HIGH (|E| above the
+    /// The state flags of a step's end (`min_stress` = min(S1, S2)): CONDUCTING (φD > 0) and FIELD_HIGH (|E| above the
     /// threshold), which the paper's runs raise on many steps, directly; the failure modes
     /// (WRINKLING = TENSION_LOST, BREAKDOWN, UNSTABLE, RUPTURE) by one chain of comparisons
     /// that is true inside every limit, and by [`Generator::limit_flags`] out of line only
@@ -143,8 +143,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         field_ratio: T,
         instability: T,
         stretch: T,
-        s1: T,
-        s2: T,
+        (s1, s2, min_stress): (T, T, T),
     ) -> Flags {
         let o = &self.params.options;
         let mut flags = Flags::NONE;
@@ -154,12 +153,13 @@ impl<T: Real, const N: usize> Generator<T, N> {
         if field > o.field_threshold_v_per_m {
             flags |= Flags::FIELD_HIGH;
         }
-        // NaN fails every comparison, so it takes the slow path too.
+        // NaN fails every comparison, so it takes the slow path too. One test of min(S1, S2)
+        // (the value the cycle's extremes take) stands for the two stresses': it is below the
+        // wrinkle stress whenever S1 or S2 is, so a crossing still reaches `limit_flags`.
         if !(field_ratio < T::ONE
             && instability < T::ONE
             && stretch < self.params.options.rupture_stretch
-            && s1 >= o.wrinkle_stress_pa
-            && s2 >= o.wrinkle_stress_pa)
+            && min_stress >= o.wrinkle_stress_pa)
         {
             flags |= self.limit_flags(&StateValues {
                 field_ratio,

@@ -339,8 +339,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             ratio,
             unstable,
             kin.stretch,
-            s1,
-            s2,
+            (s1, s2, s1.min(s2)),
         );
         self.latest = Latest {
             battery_v: battery,
