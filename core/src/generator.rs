@@ -233,7 +233,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         };
         model.refresh_strength(initial.stretch);
         model.start(&initial);
-        model.output = model.output_now();
+        model.rebuild_output();
         Ok(model)
     }
 
@@ -257,8 +257,12 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// ```
     #[inline]
     pub fn step(&mut self, input: StepInput<T>) -> &StepOutput<T, N> {
-        self.advance(input);
-        self.output = self.output_now();
+        if let Some(accepted) = self.accept(input) {
+            self.run_stages::<true>(&accepted);
+        } else {
+            self.reject();
+            self.rebuild_output();
+        }
         &self.output
     }
 
@@ -269,7 +273,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let Some(accepted) = self.accept(input) else {
             return self.reject();
         };
-        self.run_stages(&accepted)
+        self.run_stages::<false>(&accepted)
     }
 
     /// Steps through `inputs`, calling `sink(self, flags)` after each step (read what is wanted

@@ -43,6 +43,13 @@ impl<T: Real, const N: usize> Generator<T, N> {
         }
     }
 
+    /// The stored output rebuilt from the state (at t = 0 and for a rejected step; a step
+    /// writes its own): out of line, so that the step carries one copy of the output's code.
+    #[inline(never)]
+    pub(super) fn rebuild_output(&mut self) {
+        self.output = self.output_now();
+    }
+
     /// The stretch λ of the last step (after saturation).
     #[inline]
     pub fn stretch(&self) -> T {

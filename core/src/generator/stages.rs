@@ -96,9 +96,12 @@ impl<T: Real, const N: usize> Generator<T, N> {
         *flags
     }
 
-    /// The four stages of one step from accepted inputs; returns the step's flags.
+    /// The four stages of one step from accepted inputs; returns the step's flags. With
+    /// `OUTPUT` the step also writes its [`crate::StepOutput`] from the values it has in hand
+    /// (the same operations as [`Generator::output_now`], so the same bits), instead of
+    /// rebuilding them afterwards from the state.
     #[inline(always)]
-    pub(super) fn run_stages(&mut self, a: &Accepted<T>) -> Flags {
+    pub(super) fn run_stages<const OUTPUT: bool>(&mut self, a: &Accepted<T>) -> Flags {
         let mut flags = a.flags;
         let kin0 = self.kin;
         let kin1 = self.params.loading.kinematics(a.stretch);
@@ -114,6 +117,9 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
         let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
+        if OUTPUT {
+            self.write_output(a, &kin1, &lv1, &node, inv_cap, field, (s1, s2));
+        }
         let viscous = (&lv1, &inv_lv1);
         let (extremes, state) =
             self.failure_step(&kin0, &kin1, viscous, &node, q_phi, field, (s1, s2));
@@ -131,7 +137,45 @@ impl<T: Real, const N: usize> Generator<T, N> {
             diode_iterations: node.solution.iterations,
             diode_residual: node.solution.residual,
         };
+        if OUTPUT {
+            self.output.time_s = self.time.value();
+            self.output.flags = flags;
+        }
         flags
+    }
+
+    /// The step's output but its time and flags (known only after the accounting), from the
+    /// step's own values: φC, v_N, the currents and E as the node and the field computed them.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn write_output(
+        &mut self,
+        a: &Accepted<T>,
+        kin1: &Kinematics<T>,
+        lv1: &[T; N],
+        node: &Node<T>,
+        inv_cap: T,
+        field: T,
+        (s1, s2): (T, T),
+    ) {
+        let o = &mut self.output;
+        o.stretch = kin1.stretch;
+        o.battery_v = a.battery;
+        o.phi_c_v = node.phi_c;
+        o.node_v = node.node_v;
+        o.phi_d_v = node.phi_d;
+        o.charge_c = node.charge;
+        o.capacitance_f = T::ONE / inv_cap;
+        o.i_diode_a = node.i_diode;
+        o.i_rs_a = node.i_rs;
+        o.i_load_a = node.i_load;
+        o.i_ri_a = node.i_ri;
+        o.stress_1_pa = s1;
+        o.stress_2_pa = s2;
+        o.viscous_stretch = *lv1;
+        o.field_v_per_m = field;
+        o.diode_iterations = node.solution.iterations;
+        o.diode_residual = node.solution.residual;
     }
 
     /// Stage 1: λv1 = λv0 + h (f(λ0, λv0) + f(λ1, λv0)) / (2 − h ∂f/∂λv(λ1, λv0)) per branch,
