@@ -12,6 +12,7 @@
 mod history;
 mod open;
 mod partial;
+mod restart;
 
 pub use history::CycleHistory;
 pub use open::OpenCycle;
@@ -349,7 +350,7 @@ impl<T: Real> CycleTracker<T> {
             });
             self.completed = self.completed.saturating_add(1);
         } else {
-            self.keep_head();
+            self.keep_head(start);
         }
         self.open ^= 1;
         self.settling = true;

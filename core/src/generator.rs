@@ -48,6 +48,7 @@ mod open_cycle;
 mod permittivity_track;
 mod readout;
 mod stages;
+mod unaccounted;
 
 use crate::compensated::Compensated;
 use crate::cycle::{CycleHistory, CycleTracker};
@@ -269,7 +270,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let Some(accepted) = self.accept(input) else {
             return self.reject();
         };
-        self.run_stages(&accepted)
+        self.run_stages::<true>(&accepted)
     }
 
     /// Steps through `inputs`, calling `sink(self, flags)` after each step (read what is wanted

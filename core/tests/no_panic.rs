@@ -1,4 +1,5 @@
-//! A proof, checked by the linker, that `Generator::step` has no panic path: `#[no_panic]`
+//! A proof, checked by the linker, that `Generator::step` and `Generator::run_unaccounted`
+//! have no panic path: `#[no_panic]`
 //! (the no-panic crate) turns any reachable panic (or unwind) in the wrapped function into a
 //! link error. It needs whole-program optimisation so that calls into libm are known not to
 //! unwind, hence its own profile and feature (CI runs it):
@@ -7,7 +8,7 @@
 //!
 //! Without the feature the same steps run as an ordinary test. The proof found, and led to
 //! removing, the one panic path there was: heapless `HistoryBuf::write`'s bounds check.
-use deg_core::{Generator, InitialState, Params, StepInput, StepOutput};
+use deg_core::{Flags, Generator, InitialState, Params, StepInput, StepOutput};
 
 macro_rules! proven {
     ($name:ident, $t:ty, $n:literal) => {
@@ -18,6 +19,23 @@ macro_rules! proven {
         }
     };
 }
+
+/// The same proof for steps without the energy accounting, a batch of them at a time.
+macro_rules! proven_unaccounted {
+    ($name:ident, $t:ty, $n:literal) => {
+        #[cfg_attr(feature = "no-panic-proof", no_panic::no_panic)]
+        #[inline(never)]
+        fn $name(g: &mut Generator<$t, $n>, inputs: &[StepInput<$t>; 4]) -> Flags {
+            let mut seen = Flags::NONE;
+            g.run_unaccounted(inputs.iter().copied(), |_, flags| seen |= flags);
+            seen
+        }
+    };
+}
+
+proven_unaccounted!(unaccounted_f32_branch, f32, 1);
+proven_unaccounted!(unaccounted_f64_hyp, f64, 0);
+proven_unaccounted!(unaccounted_f64_branch, f64, 1);
 
 proven!(step_f32_hyp, f32, 0);
 proven!(step_f32_branch, f32, 1);
@@ -55,4 +73,10 @@ fn step_has_no_panic_path() {
     assert!(step_f64_hyp(&mut c, i64).phi_c_v.is_finite());
     assert!(step_f64_branch(&mut d, i64).phi_c_v.is_finite());
     assert!(step_f64_four(&mut e, i64).phi_c_v.is_finite());
+    let flags = unaccounted_f32_branch(&mut b, &[i32; 4]);
+    assert!(!flags.contains(Flags::INPUT_INVALID) && b.output_now().phi_c_v.is_finite());
+    let flags = unaccounted_f64_hyp(&mut c, &[i64; 4]);
+    assert!(!flags.contains(Flags::CYCLE_CLOSED) && (c.time_s() - 5e-3).abs() < 1e-15);
+    let flags = unaccounted_f64_branch(&mut d, &[i64; 4]);
+    assert!(!flags.contains(Flags::INPUT_INVALID) && d.output_now().phi_c_v.is_finite());
 }

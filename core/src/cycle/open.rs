@@ -82,7 +82,8 @@ impl<T: Real> CycleTracker<T> {
         }
     }
 
-    /// The stretch before the first detected minimum, from t = 0 to that minimum, as a partial
+    /// The stretch before the first detected minimum, from the detector's start (t = 0, or its
+    /// [`CycleTracker::restart`]) to that minimum, as a partial
     /// summary: `None` until the first boundary is found, and when the detector started at a
     /// minimum (no step before it). Kept once, at the first boundary, off the step's path.
     pub fn head(&self) -> Option<&CycleSummary<T>> {
@@ -90,13 +91,13 @@ impl<T: Real> CycleTracker<T> {
     }
 
     /// At the first boundary: keeps the part it closed (its block already folded in) as the head.
-    pub(super) fn keep_head(&mut self) {
+    pub(super) fn keep_head(&mut self, start_s: T) {
         let part = &self.parts[self.open & 1];
         if part.is_empty() {
             return;
         }
         let head = OpenCycle {
-            start_s: T::ZERO,
+            start_s,
             opens_at_minimum: false,
             energies: part.energies.value(),
             extremes: part.worst,

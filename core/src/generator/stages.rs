@@ -96,9 +96,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         *flags
     }
 
-    /// The four stages of one step from accepted inputs; returns the step's flags.
+    /// The four stages of one step from accepted inputs; returns the step's flags. Without
+    /// `ACCOUNTED` stage 4 skips the energies and the cycle detector and keeps only what the next
+    /// step needs ([`Generator::carry`]).
     #[inline(always)]
-    pub(super) fn run_stages(&mut self, a: &Accepted<T>) -> Flags {
+    pub(super) fn run_stages<const ACCOUNTED: bool>(&mut self, a: &Accepted<T>) -> Flags {
         let mut flags = a.flags;
         let kin0 = self.kin;
         let kin1 = self.params.loading.kinematics(a.stretch);
@@ -117,7 +119,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let viscous = (&lv1, &inv_lv1);
         let (extremes, state) =
             self.failure_step(&kin0, &kin1, viscous, &node, q_phi, field, (s1, s2));
-        flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
+        if ACCOUNTED {
+            flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
+        } else {
+            self.carry(a, &kin1, &lv1, &inv_lv1, &node);
+        }
         flags |= state;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
         self.latest = Latest {
