@@ -48,6 +48,7 @@ mod open_cycle;
 mod permittivity_track;
 mod readout;
 mod stages;
+mod unaccounted;
 
 use crate::compensated::Compensated;
 use crate::cycle::{CycleHistory, CycleTracker};
@@ -258,7 +259,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     #[inline]
     pub fn step(&mut self, input: StepInput<T>) -> &StepOutput<T, N> {
         if let Some(accepted) = self.accept(input) {
-            self.run_stages::<true>(&accepted);
+            self.run_stages::<true, true>(&accepted);
         } else {
             self.reject();
             self.rebuild_output();
@@ -273,7 +274,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let Some(accepted) = self.accept(input) else {
             return self.reject();
         };
-        self.run_stages::<false>(&accepted)
+        self.run_stages::<true, false>(&accepted)
     }
 
     /// Steps through `inputs`, calling `sink(self, flags)` after each step (read what is wanted

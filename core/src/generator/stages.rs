@@ -96,12 +96,17 @@ impl<T: Real, const N: usize> Generator<T, N> {
         *flags
     }
 
-    /// The four stages of one step from accepted inputs; returns the step's flags. With
-    /// `OUTPUT` the step also writes its [`crate::StepOutput`] from the values it has in hand
-    /// (the same operations as [`Generator::output_now`], so the same bits), instead of
-    /// rebuilding them afterwards from the state.
+    /// The four stages of one step from accepted inputs; returns the step's flags. Without
+    /// `ACCOUNTED` stage 4 skips the energies and the cycle detector and keeps only what the next
+    /// step needs ([`Generator::carry`]). With `OUTPUT` the step also writes its
+    /// [`crate::StepOutput`] from the values it has in hand (the same operations as
+    /// [`Generator::output_now`], so the same bits), instead of rebuilding them afterwards from
+    /// the state.
     #[inline(always)]
-    pub(super) fn run_stages<const OUTPUT: bool>(&mut self, a: &Accepted<T>) -> Flags {
+    pub(super) fn run_stages<const ACCOUNTED: bool, const OUTPUT: bool>(
+        &mut self,
+        a: &Accepted<T>,
+    ) -> Flags {
         let mut flags = a.flags;
         let kin0 = self.kin;
         let kin1 = self.params.loading.kinematics(a.stretch);
@@ -123,7 +128,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let viscous = (&lv1, &inv_lv1);
         let (extremes, state) =
             self.failure_step(&kin0, &kin1, viscous, &node, q_phi, field, (s1, s2));
-        flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
+        if ACCOUNTED {
+            flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
+        } else {
+            self.carry(a, &kin1, &lv1, &inv_lv1, &node);
+        }
         flags |= state;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
         self.latest = Latest {
