@@ -98,22 +98,6 @@ struct Powers<T> {
     p_c: T,
 }
 
-/// What the last step left that its [`StepOutput`] is built from, beside the state proper
-/// (the rest of the output follows from these by the same operations the step did).
-#[derive(Clone, Copy, Debug, Default)]
-struct Latest<T> {
-    battery_v: T,
-    phi_d_v: T,
-    /// 1/C at the step's end, 1/F.
-    inv_capacitance: T,
-    i_diode_a: T,
-    stress_1_pa: T,
-    stress_2_pa: T,
-    flags: Flags,
-    diode_iterations: u8,
-    diode_residual: T,
-}
-
 /// A DEG in its circuit, advanced one fixed step per [`Generator::step`] call.
 ///
 /// `T` is `f32` or `f64`, `N` the number of Maxwell branches (0 = HYP). No heap, no panics,
@@ -145,9 +129,13 @@ pub struct Generator<T, const N: usize> {
     bdf2_cache: (T, T, T, T),
     dt_prev: T,
     powers: Powers<T>,
-    latest: Latest<T>,
-    /// The output [`Generator::step`] returns a reference to.
-    output: StepOutput<T, N>,
+    /// The last step's output, which [`Generator::step`] returns a reference to. Every step
+    /// writes what the next one and the readers build on (φo, φD, i_D, S1, S2, the flags and the
+    /// diode's iterations and residual); the rest only [`Generator::step`] writes (it follows
+    /// from those and the state by the operations of [`Generator::output_now`]).
+    latest: StepOutput<T, N>,
+    /// 1/C at the last step's end, 1/F.
+    inv_capacitance: T,
     /// E_B along the loading path, λ_R, the leakage law (docs/model.md §13).
     limits: failure::Limits<T>,
     /// The last step's leakage, i_Ri = G φC + i0 (constant when ohmic).
@@ -215,8 +203,8 @@ impl<T: Real, const N: usize> Generator<T, N> {
             battery_step_prev: T::ZERO,
             dt_prev: T::ZERO,
             powers: Powers::default(),
-            latest: Latest::default(),
-            output: StepOutput::zero(),
+            latest: StepOutput::zero(),
+            inv_capacitance: T::ZERO,
             cycles: CycleTracker::new(
                 params.options.cycle_hysteresis,
                 initial.stretch,
@@ -264,7 +252,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             self.reject();
             self.rebuild_output();
         }
-        &self.output
+        &self.latest
     }
 
     /// Advances one step like [`Generator::step`] without building its [`StepOutput`]: returns

@@ -318,7 +318,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// ```
     pub fn margins(&self) -> Margins<T> {
         let l = &self.latest;
-        let phi_c = self.charge.value() * l.inv_capacitance;
+        let phi_c = self.charge.value() * self.inv_capacitance;
         let field = (phi_c * self.derived.inv_h0 * self.kin.inv_thickness_stretch).abs();
         Margins {
             field_v_per_m: field,

@@ -17,7 +17,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let d = &self.derived;
         let l = &self.latest;
         let charge = self.charge.value();
-        let phi_c = charge * l.inv_capacitance;
+        let phi_c = charge * self.inv_capacitance;
         let node_v = l.battery_v - l.phi_d_v;
         let i_load = node_v * d.inv_rext;
         StepOutput {
@@ -28,7 +28,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             node_v,
             phi_d_v: l.phi_d_v,
             charge_c: charge,
-            capacitance_f: T::ONE / l.inv_capacitance,
+            capacitance_f: T::ONE / self.inv_capacitance,
             i_diode_a: l.i_diode_a,
             i_rs_a: l.i_diode_a - i_load,
             i_load_a: i_load,
@@ -47,7 +47,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// writes its own): out of line, so that the step carries one copy of the output's code.
     #[inline(never)]
     pub(super) fn rebuild_output(&mut self) {
-        self.output = self.output_now();
+        self.latest = self.output_now();
     }
 
     /// The stretch λ of the last step (after saturation).
@@ -61,7 +61,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     #[inline]
     pub fn field_v_per_m(&self) -> T {
         self.charge.value()
-            * self.latest.inv_capacitance
+            * self.inv_capacitance
             * self.derived.inv_h0
             * self.kin.inv_thickness_stretch
     }
@@ -75,7 +75,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// The membrane's capacitance C(λ) of the last step, F (docs/model.md §3.3).
     #[inline]
     pub fn capacitance_f(&self) -> T {
-        T::ONE / self.latest.inv_capacitance
+        T::ONE / self.inv_capacitance
     }
 
     /// The membrane's current thickness h = H0 λ3, m.
@@ -136,7 +136,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// Electrostatic energy of the membrane ½ Q²/C, J.
     pub fn electrostatic_energy_j(&self) -> T {
         let q = self.charge.value();
-        T::from_f64(0.5) * q * q * self.latest.inv_capacitance
+        T::from_f64(0.5) * q * q * self.inv_capacitance
     }
 
     /// Reference volume V0, m³ (divide energies by it, and by 1e3, for kJ/m³).

@@ -4,7 +4,7 @@
 
 use super::accounting::powers_of;
 use super::node::Node;
-use super::{Generator, InitialState, Latest};
+use super::{Generator, InitialState};
 use crate::flags::Flags;
 use crate::loading::Kinematics;
 use crate::output::StepInput;
@@ -123,7 +123,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
         if OUTPUT {
-            self.write_output(a, &kin1, &lv1, &node, inv_cap, field, (s1, s2));
+            self.write_output(&kin1, &lv1, &node, inv_cap, field);
         }
         let viscous = (&lv1, &inv_lv1);
         let (extremes, state) =
@@ -135,56 +135,58 @@ impl<T: Real, const N: usize> Generator<T, N> {
         }
         flags |= state;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
-        self.latest = Latest {
-            battery_v: a.battery,
-            phi_d_v: node.phi_d,
-            inv_capacitance: inv_cap,
-            i_diode_a: node.i_diode,
-            stress_1_pa: s1,
-            stress_2_pa: s2,
-            flags,
-            diode_iterations: node.solution.iterations,
-            diode_residual: node.solution.residual,
-        };
+        self.set_latest(a.battery, &node, inv_cap, (s1, s2), flags);
         if OUTPUT {
-            self.output.time_s = self.time.value();
-            self.output.flags = flags;
+            self.latest.time_s = self.time.value();
         }
         flags
     }
 
-    /// The step's output but its time and flags (known only after the accounting), from the
-    /// step's own values: φC, v_N, the currents and E as the node and the field computed them.
-    #[allow(clippy::too_many_arguments)]
+    /// What every step leaves in [`Generator::latest`] for the next step and the readers.
+    #[inline(always)]
+    fn set_latest(
+        &mut self,
+        battery: T,
+        node: &Node<T>,
+        inv_cap: T,
+        (s1, s2): (T, T),
+        flags: Flags,
+    ) {
+        self.inv_capacitance = inv_cap;
+        let l = &mut self.latest;
+        l.battery_v = battery;
+        l.phi_d_v = node.phi_d;
+        l.i_diode_a = node.i_diode;
+        l.stress_1_pa = s1;
+        l.stress_2_pa = s2;
+        l.flags = flags;
+        l.diode_iterations = node.solution.iterations;
+        l.diode_residual = node.solution.residual;
+    }
+
+    /// The part of the step's output that only [`Generator::step`] writes, from the step's own
+    /// values: φC, v_N, the currents and E as the node and the field computed them (the rest,
+    /// which the accounting still reads as the last step's, is written after it).
     #[inline(always)]
     fn write_output(
         &mut self,
-        a: &Accepted<T>,
         kin1: &Kinematics<T>,
         lv1: &[T; N],
         node: &Node<T>,
         inv_cap: T,
         field: T,
-        (s1, s2): (T, T),
     ) {
-        let o = &mut self.output;
+        let o = &mut self.latest;
         o.stretch = kin1.stretch;
-        o.battery_v = a.battery;
         o.phi_c_v = node.phi_c;
         o.node_v = node.node_v;
-        o.phi_d_v = node.phi_d;
         o.charge_c = node.charge;
         o.capacitance_f = T::ONE / inv_cap;
-        o.i_diode_a = node.i_diode;
         o.i_rs_a = node.i_rs;
         o.i_load_a = node.i_load;
         o.i_ri_a = node.i_ri;
-        o.stress_1_pa = s1;
-        o.stress_2_pa = s2;
         o.viscous_stretch = *lv1;
         o.field_v_per_m = field;
-        o.diode_iterations = node.solution.iterations;
-        o.diode_residual = node.solution.residual;
     }
 
     /// Stage 1: λv1 = λv0 + h (f(λ0, λv0) + f(λ1, λv0)) / (2 − h ∂f/∂λv(λ1, λv0)) per branch,
@@ -394,17 +396,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
             kin.stretch,
             (s1, s2, s1.min(s2)),
         );
-        self.latest = Latest {
-            battery_v: battery,
-            phi_d_v: node.phi_d,
-            inv_capacitance: inv_cap,
-            i_diode_a: node.i_diode,
-            stress_1_pa: s1,
-            stress_2_pa: s2,
-            flags,
-            diode_iterations: node.solution.iterations,
-            diode_residual: node.solution.residual,
-        };
+        self.set_latest(battery, &node, inv_cap, (s1, s2), flags);
     }
 }
 
