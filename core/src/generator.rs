@@ -42,6 +42,7 @@
 mod accounting;
 mod derived;
 mod failure;
+mod input;
 mod load;
 mod node;
 mod open_cycle;

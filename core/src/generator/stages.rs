@@ -1,25 +1,17 @@
 //! The stages of [`Generator::advance`], in the order of the scheme in the module docs of
-//! `generator`: the input checks, 1. the viscous stretches, 2. the charge update, 3. the node,
-//! 4. stresses, energies, cycles and the state shift.
+//! `generator`: 1. the viscous stretches, 2. the charge update, 3. the node, 4. stresses,
+//! energies, cycles and the state shift (the input checks before them are in `input`).
+
+pub(super) use super::input::Accepted;
 
 use super::accounting::powers_of;
 use super::node::Node;
 use super::{Generator, InitialState};
 use crate::flags::Flags;
 use crate::loading::Kinematics;
-use crate::output::StepInput;
 use crate::params::StressForm;
 use crate::permittivity::VACUUM_PERMITTIVITY;
 use crate::real::Real;
-
-/// A step's inputs after the range checks: the step length h (s), the end stretch λ1 and the
-/// end battery voltage φo1 (V), and the flags the checks raised.
-pub(super) struct Accepted<T> {
-    pub(super) h: T,
-    pub(super) stretch: T,
-    pub(super) battery: T,
-    pub(super) flags: Flags,
-}
 
 /// Stage 2's implicit charge update Q1 = α + β v_N (C, C/V), with `keep` = 1 − β/C in accurate
 /// form, the BDF2 history term w (Q0 − Q−1) (C), b·h (s) and the battery's step φo1 − φo0 (V).
@@ -33,69 +25,6 @@ pub(super) struct ChargeUpdate<T> {
 }
 
 impl<T: Real, const N: usize> Generator<T, N> {
-    /// The inputs if they are in range (the usual case: one chain of comparisons); otherwise
-    /// clamped or held and flagged, or `None` for a dt that is ≤ 0 or not finite.
-    #[inline(always)]
-    pub(super) fn accept(&self, input: StepInput<T>) -> Option<Accepted<T>> {
-        let o = &self.params.options;
-        let StepInput {
-            stretch,
-            battery_v,
-            dt_s,
-        } = input;
-        // NaN fails every comparison, so it takes the slow path too.
-        if dt_s > T::ZERO
-            && dt_s <= o.dt_max_s
-            && stretch >= o.stretch_min
-            && stretch <= o.stretch_max
-            && battery_v.abs() <= o.battery_max_v
-        {
-            Some(Accepted {
-                h: dt_s,
-                stretch,
-                battery: battery_v,
-                flags: Flags::NONE,
-            })
-        } else {
-            self.accept_out_of_range(input)
-        }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn accept_out_of_range(&self, input: StepInput<T>) -> Option<Accepted<T>> {
-        let o = &self.params.options;
-        if !(input.dt_s > T::ZERO && input.dt_s.is_finite()) {
-            return None;
-        }
-        let mut flags = Flags::NONE;
-        let h = if input.dt_s > o.dt_max_s {
-            flags |= Flags::INPUT_SATURATED;
-            o.dt_max_s
-        } else {
-            input.dt_s
-        };
-        let (lo, hi) = (o.stretch_min, o.stretch_max);
-        let stretch = sanitize(input.stretch, self.kin.stretch, lo, hi, &mut flags);
-        let (lo, hi) = (-o.battery_max_v, o.battery_max_v);
-        let battery = sanitize(input.battery_v, self.latest.battery_v, lo, hi, &mut flags);
-        Some(Accepted {
-            h,
-            stretch,
-            battery,
-            flags,
-        })
-    }
-
-    /// A step with an unusable dt: nothing moves; the last output is flagged INPUT_INVALID.
-    #[cold]
-    #[inline(never)]
-    pub(super) fn reject(&mut self) -> Flags {
-        let flags = &mut self.latest.flags;
-        *flags = (*flags & !Flags::CYCLE_CLOSED) | Flags::INPUT_INVALID;
-        *flags
-    }
-
     /// The four stages of one step from accepted inputs; returns the step's flags. Without
     /// `ACCOUNTED` stage 4 skips the energies and the cycle detector and keeps only what the next
     /// step needs ([`Generator::carry`]). With `OUTPUT` the step also writes its
@@ -411,19 +340,5 @@ fn bdf2_coefficients<T: Real>(h: T, h_prev: T) -> (T, T) {
         (w * w * inv, (T::ONE + w) * inv)
     } else {
         (T::ZERO, T::ONE)
-    }
-}
-
-/// `value` clamped to [lo, hi] (flag SATURATED), or `previous` if it is not finite (flag INVALID).
-#[inline]
-fn sanitize<T: Real>(value: T, previous: T, lo: T, hi: T, flags: &mut Flags) -> T {
-    if !value.is_finite() {
-        *flags |= Flags::INPUT_INVALID;
-        previous
-    } else if value < lo || value > hi {
-        *flags |= Flags::INPUT_SATURATED;
-        value.clamp_to(lo, hi)
-    } else {
-        value
     }
 }
