@@ -270,14 +270,37 @@ impl Loading {
         lv: T,
         inv_lv: T,
     ) -> T {
-        let a = k.stretch_sq * inv_lv * inv_lv;
+        self.viscous_force_scaled(self.force_factor::<T>() * beta_mu, k, lv, inv_lv)
+    }
+
+    /// The factor of βμ in [`Loading::viscous_force`]: 2 equibiaxial, 1 uniaxial.
+    #[inline]
+    pub(crate) fn force_factor<T: Real>(self) -> T {
         match self {
+            Loading::Equibiaxial => T::from_f64(2.0),
+            Loading::Uniaxial => T::ONE,
+        }
+    }
+
+    /// [`Loading::viscous_force_given_inverse`] with `scale` = [`Loading::force_factor`]·βμ (Pa)
+    /// given (the stepper derives it once; doubling is exact, so the same bits).
+    #[inline]
+    pub(crate) fn viscous_force_scaled<T: Real>(
+        self,
+        scale: T,
+        k: &Kinematics<T>,
+        lv: T,
+        inv_lv: T,
+    ) -> T {
+        let a = k.stretch_sq * inv_lv * inv_lv;
+        let relaxed = match self {
             Loading::Equibiaxial => {
                 let lv2 = lv * lv;
-                T::from_f64(2.0) * beta_mu * (a - lv2 * lv2 * k.inv_pow) * inv_lv
+                lv2 * lv2 * k.inv_pow
             }
-            Loading::Uniaxial => beta_mu * (a - lv * k.inv_stretch) * inv_lv,
-        }
+            Loading::Uniaxial => lv * k.inv_stretch,
+        };
+        scale * (a - relaxed) * inv_lv
     }
 
     /// Stored energy of one branch per reference volume in J/m³: βμ/2 (tr(C Cv⁻¹) − 3),

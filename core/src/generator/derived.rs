@@ -29,6 +29,8 @@ pub(super) struct Derived<T, const N: usize> {
     /// Is added to K for the Shockley law's −1 term, A.
     pub(super) reverse_offset: T,
     pub(super) beta_mu: [T; N],
+    /// [`crate::Loading`]'s factor of βμ in the branch force (2βμ equibiaxial, βμ uniaxial), Pa.
+    pub(super) force_scale: [T; N],
     /// βμΓ̇, 1/s.
     pub(super) viscous_rate: [T; N],
     /// k of λ̇v = k λv² F ([`crate::Loading::flow_per_force`]), 1/(s·Pa).
@@ -75,6 +77,7 @@ impl<T: Real, const N: usize> Derived<T, N> {
                 DiodeLaw::NoReverse => T::ZERO,
             },
             beta_mu,
+            force_scale: beta_mu.map(|bm| params.loading.force_factor::<T>() * bm),
             viscous_rate,
             flow_per_force,
         }

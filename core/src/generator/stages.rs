@@ -258,16 +258,13 @@ impl<T: Real, const N: usize> Generator<T, N> {
     #[inline(always)]
     pub(super) fn forces(&self, kin: &Kinematics<T>, lv: &[T; N], inv_lv: &[T; N]) -> [T; N] {
         let mut out = [T::ZERO; N];
-        for (((f, &bm), &l), &inv) in out
+        for (((f, &scale), &l), &inv) in out
             .iter_mut()
-            .zip(self.derived.beta_mu.iter())
+            .zip(self.derived.force_scale.iter())
             .zip(lv.iter())
             .zip(inv_lv.iter())
         {
-            *f = self
-                .params
-                .loading
-                .viscous_force_given_inverse(bm, kin, l, inv);
+            *f = self.params.loading.viscous_force_scaled(scale, kin, l, inv);
         }
         out
     }
