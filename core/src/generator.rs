@@ -42,12 +42,14 @@
 mod accounting;
 mod derived;
 mod failure;
+mod input;
 mod load;
 mod node;
 mod open_cycle;
 mod permittivity_track;
 mod readout;
 mod stages;
+mod unaccounted;
 
 use crate::compensated::Compensated;
 use crate::cycle::{CycleHistory, CycleTracker};
@@ -97,22 +99,6 @@ struct Powers<T> {
     p_c: T,
 }
 
-/// What the last step left that its [`StepOutput`] is built from, beside the state proper
-/// (the rest of the output follows from these by the same operations the step did).
-#[derive(Clone, Copy, Debug, Default)]
-struct Latest<T> {
-    battery_v: T,
-    phi_d_v: T,
-    /// 1/C at the step's end, 1/F.
-    inv_capacitance: T,
-    i_diode_a: T,
-    stress_1_pa: T,
-    stress_2_pa: T,
-    flags: Flags,
-    diode_iterations: u8,
-    diode_residual: T,
-}
-
 /// A DEG in its circuit, advanced one fixed step per [`Generator::step`] call.
 ///
 /// `T` is `f32` or `f64`, `N` the number of Maxwell branches (0 = HYP). No heap, no panics,
@@ -144,9 +130,13 @@ pub struct Generator<T, const N: usize> {
     bdf2_cache: (T, T, T, T),
     dt_prev: T,
     powers: Powers<T>,
-    latest: Latest<T>,
-    /// The output [`Generator::step`] returns a reference to.
-    output: StepOutput<T, N>,
+    /// The last step's output, which [`Generator::step`] returns a reference to. Every step
+    /// writes what the next one and the readers build on (φo, φD, i_D, S1, S2, the flags and the
+    /// diode's iterations and residual); the rest only [`Generator::step`] writes (it follows
+    /// from those and the state by the operations of [`Generator::output_now`]).
+    latest: StepOutput<T, N>,
+    /// 1/C at the last step's end, 1/F.
+    inv_capacitance: T,
     /// E_B along the loading path, λ_R, the leakage law (docs/model.md §13).
     limits: failure::Limits<T>,
     /// The last step's leakage, i_Ri = G φC + i0 (constant when ohmic).
@@ -214,8 +204,8 @@ impl<T: Real, const N: usize> Generator<T, N> {
             battery_step_prev: T::ZERO,
             dt_prev: T::ZERO,
             powers: Powers::default(),
-            latest: Latest::default(),
-            output: StepOutput::zero(),
+            latest: StepOutput::zero(),
+            inv_capacitance: T::ZERO,
             cycles: CycleTracker::new(
                 params.options.cycle_hysteresis,
                 initial.stretch,
@@ -233,7 +223,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         };
         model.refresh_strength(initial.stretch);
         model.start(&initial);
-        model.output = model.output_now();
+        model.rebuild_output();
         Ok(model)
     }
 
@@ -257,9 +247,13 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// ```
     #[inline]
     pub fn step(&mut self, input: StepInput<T>) -> &StepOutput<T, N> {
-        self.advance(input);
-        self.output = self.output_now();
-        &self.output
+        if let Some(accepted) = self.accept(input) {
+            self.run_stages::<true, true>(&accepted);
+        } else {
+            self.reject();
+            self.rebuild_output();
+        }
+        &self.latest
     }
 
     /// Advances one step like [`Generator::step`] without building its [`StepOutput`]: returns
@@ -269,7 +263,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let Some(accepted) = self.accept(input) else {
             return self.reject();
         };
-        self.run_stages(&accepted)
+        self.run_stages::<true, false>(&accepted)
     }
 
     /// Steps through `inputs`, calling `sink(self, flags)` after each step (read what is wanted

@@ -1,25 +1,17 @@
 //! The stages of [`Generator::advance`], in the order of the scheme in the module docs of
-//! `generator`: the input checks, 1. the viscous stretches, 2. the charge update, 3. the node,
-//! 4. stresses, energies, cycles and the state shift.
+//! `generator`: 1. the viscous stretches, 2. the charge update, 3. the node, 4. stresses,
+//! energies, cycles and the state shift (the input checks before them are in `input`).
+
+pub(super) use super::input::Accepted;
 
 use super::accounting::powers_of;
 use super::node::Node;
-use super::{Generator, InitialState, Latest};
+use super::{Generator, InitialState};
 use crate::flags::Flags;
 use crate::loading::Kinematics;
-use crate::output::StepInput;
 use crate::params::StressForm;
 use crate::permittivity::VACUUM_PERMITTIVITY;
 use crate::real::Real;
-
-/// A step's inputs after the range checks: the step length h (s), the end stretch λ1 and the
-/// end battery voltage φo1 (V), and the flags the checks raised.
-pub(super) struct Accepted<T> {
-    pub(super) h: T,
-    pub(super) stretch: T,
-    pub(super) battery: T,
-    pub(super) flags: Flags,
-}
 
 /// Stage 2's implicit charge update Q1 = α + β v_N (C, C/V), with `keep` = 1 − β/C in accurate
 /// form, the BDF2 history term w (Q0 − Q−1) (C), b·h (s) and the battery's step φo1 − φo0 (V).
@@ -33,72 +25,17 @@ pub(super) struct ChargeUpdate<T> {
 }
 
 impl<T: Real, const N: usize> Generator<T, N> {
-    /// The inputs if they are in range (the usual case: one chain of comparisons); otherwise
-    /// clamped or held and flagged, or `None` for a dt that is ≤ 0 or not finite.
+    /// The four stages of one step from accepted inputs; returns the step's flags. Without
+    /// `ACCOUNTED` stage 4 skips the energies and the cycle detector and keeps only what the next
+    /// step needs ([`Generator::carry`]). With `OUTPUT` the step also writes its
+    /// [`crate::StepOutput`] from the values it has in hand (the same operations as
+    /// [`Generator::output_now`], so the same bits), instead of rebuilding them afterwards from
+    /// the state.
     #[inline(always)]
-    pub(super) fn accept(&self, input: StepInput<T>) -> Option<Accepted<T>> {
-        let o = &self.params.options;
-        let StepInput {
-            stretch,
-            battery_v,
-            dt_s,
-        } = input;
-        // NaN fails every comparison, so it takes the slow path too.
-        if dt_s > T::ZERO
-            && dt_s <= o.dt_max_s
-            && stretch >= o.stretch_min
-            && stretch <= o.stretch_max
-            && battery_v.abs() <= o.battery_max_v
-        {
-            Some(Accepted {
-                h: dt_s,
-                stretch,
-                battery: battery_v,
-                flags: Flags::NONE,
-            })
-        } else {
-            self.accept_out_of_range(input)
-        }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn accept_out_of_range(&self, input: StepInput<T>) -> Option<Accepted<T>> {
-        let o = &self.params.options;
-        if !(input.dt_s > T::ZERO && input.dt_s.is_finite()) {
-            return None;
-        }
-        let mut flags = Flags::NONE;
-        let h = if input.dt_s > o.dt_max_s {
-            flags |= Flags::INPUT_SATURATED;
-            o.dt_max_s
-        } else {
-            input.dt_s
-        };
-        let (lo, hi) = (o.stretch_min, o.stretch_max);
-        let stretch = sanitize(input.stretch, self.kin.stretch, lo, hi, &mut flags);
-        let (lo, hi) = (-o.battery_max_v, o.battery_max_v);
-        let battery = sanitize(input.battery_v, self.latest.battery_v, lo, hi, &mut flags);
-        Some(Accepted {
-            h,
-            stretch,
-            battery,
-            flags,
-        })
-    }
-
-    /// A step with an unusable dt: nothing moves; the last output is flagged INPUT_INVALID.
-    #[cold]
-    #[inline(never)]
-    pub(super) fn reject(&mut self) -> Flags {
-        let flags = &mut self.latest.flags;
-        *flags = (*flags & !Flags::CYCLE_CLOSED) | Flags::INPUT_INVALID;
-        *flags
-    }
-
-    /// The four stages of one step from accepted inputs; returns the step's flags.
-    #[inline(always)]
-    pub(super) fn run_stages(&mut self, a: &Accepted<T>) -> Flags {
+    pub(super) fn run_stages<const ACCOUNTED: bool, const OUTPUT: bool>(
+        &mut self,
+        a: &Accepted<T>,
+    ) -> Flags {
         let mut flags = a.flags;
         let kin0 = self.kin;
         let kin1 = self.params.loading.kinematics(a.stretch);
@@ -114,24 +51,71 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let q_phi = node.charge * node.phi_c * self.derived.inv_volume;
         let (s1, s2) = self.stresses(&kin1, &lv1, &inv_lv1, q_phi, node.phi_c);
         let field = self.field(&node, &kin1);
+        if OUTPUT {
+            self.write_output(&kin1, &lv1, &node, inv_cap, field);
+        }
         let viscous = (&lv1, &inv_lv1);
         let (extremes, state) =
             self.failure_step(&kin0, &kin1, viscous, &node, q_phi, field, (s1, s2));
-        flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
+        if ACCOUNTED {
+            flags |= self.account(a, &kin0, &kin1, &lv1, &inv_lv1, s1, &extremes, &node);
+        } else {
+            self.carry(a, &kin1, &lv1, &inv_lv1, &node);
+        }
         flags |= state;
         self.shift(a, kin1, lv1, inv_lv1, &update, &node);
-        self.latest = Latest {
-            battery_v: a.battery,
-            phi_d_v: node.phi_d,
-            inv_capacitance: inv_cap,
-            i_diode_a: node.i_diode,
-            stress_1_pa: s1,
-            stress_2_pa: s2,
-            flags,
-            diode_iterations: node.solution.iterations,
-            diode_residual: node.solution.residual,
-        };
+        self.set_latest(a.battery, &node, inv_cap, (s1, s2), flags);
+        if OUTPUT {
+            self.latest.time_s = self.time.value();
+        }
         flags
+    }
+
+    /// What every step leaves in [`Generator::latest`] for the next step and the readers.
+    #[inline(always)]
+    fn set_latest(
+        &mut self,
+        battery: T,
+        node: &Node<T>,
+        inv_cap: T,
+        (s1, s2): (T, T),
+        flags: Flags,
+    ) {
+        self.inv_capacitance = inv_cap;
+        let l = &mut self.latest;
+        l.battery_v = battery;
+        l.phi_d_v = node.phi_d;
+        l.i_diode_a = node.i_diode;
+        l.stress_1_pa = s1;
+        l.stress_2_pa = s2;
+        l.flags = flags;
+        l.diode_iterations = node.solution.iterations;
+        l.diode_residual = node.solution.residual;
+    }
+
+    /// The part of the step's output that only [`Generator::step`] writes, from the step's own
+    /// values: φC, v_N, the currents and E as the node and the field computed them (the rest,
+    /// which the accounting still reads as the last step's, is written after it).
+    #[inline(always)]
+    fn write_output(
+        &mut self,
+        kin1: &Kinematics<T>,
+        lv1: &[T; N],
+        node: &Node<T>,
+        inv_cap: T,
+        field: T,
+    ) {
+        let o = &mut self.latest;
+        o.stretch = kin1.stretch;
+        o.phi_c_v = node.phi_c;
+        o.node_v = node.node_v;
+        o.charge_c = node.charge;
+        o.capacitance_f = T::ONE / inv_cap;
+        o.i_rs_a = node.i_rs;
+        o.i_load_a = node.i_load;
+        o.i_ri_a = node.i_ri;
+        o.viscous_stretch = *lv1;
+        o.field_v_per_m = field;
     }
 
     /// Stage 1: λv1 = λv0 + h (f(λ0, λv0) + f(λ1, λv0)) / (2 − h ∂f/∂λv(λ1, λv0)) per branch,
@@ -274,16 +258,13 @@ impl<T: Real, const N: usize> Generator<T, N> {
     #[inline(always)]
     pub(super) fn forces(&self, kin: &Kinematics<T>, lv: &[T; N], inv_lv: &[T; N]) -> [T; N] {
         let mut out = [T::ZERO; N];
-        for (((f, &bm), &l), &inv) in out
+        for (((f, &scale), &l), &inv) in out
             .iter_mut()
-            .zip(self.derived.beta_mu.iter())
+            .zip(self.derived.force_scale.iter())
             .zip(lv.iter())
             .zip(inv_lv.iter())
         {
-            *f = self
-                .params
-                .loading
-                .viscous_force_given_inverse(bm, kin, l, inv);
+            *f = self.params.loading.viscous_force_scaled(scale, kin, l, inv);
         }
         out
     }
@@ -339,20 +320,9 @@ impl<T: Real, const N: usize> Generator<T, N> {
             ratio,
             unstable,
             kin.stretch,
-            s1,
-            s2,
+            (s1, s2, s1.min(s2)),
         );
-        self.latest = Latest {
-            battery_v: battery,
-            phi_d_v: node.phi_d,
-            inv_capacitance: inv_cap,
-            i_diode_a: node.i_diode,
-            stress_1_pa: s1,
-            stress_2_pa: s2,
-            flags,
-            diode_iterations: node.solution.iterations,
-            diode_residual: node.solution.residual,
-        };
+        self.set_latest(battery, &node, inv_cap, (s1, s2), flags);
     }
 }
 
@@ -367,19 +337,5 @@ fn bdf2_coefficients<T: Real>(h: T, h_prev: T) -> (T, T) {
         (w * w * inv, (T::ONE + w) * inv)
     } else {
         (T::ZERO, T::ONE)
-    }
-}
-
-/// `value` clamped to [lo, hi] (flag SATURATED), or `previous` if it is not finite (flag INVALID).
-#[inline]
-fn sanitize<T: Real>(value: T, previous: T, lo: T, hi: T, flags: &mut Flags) -> T {
-    if !value.is_finite() {
-        *flags |= Flags::INPUT_INVALID;
-        previous
-    } else if value < lo || value > hi {
-        *flags |= Flags::INPUT_SATURATED;
-        value.clamp_to(lo, hi)
-    } else {
-        value
     }
 }
