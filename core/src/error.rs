@@ -1,6 +1,6 @@
 //! The error a model's constructor returns for an invalid parameter.
 
-use crate::registry::{ParamField, Range};
+use crate::registry::{ParamField, Range, Shape};
 use core::fmt;
 
 /// A parameter outside its valid range, found when a model is built.
@@ -81,6 +81,50 @@ pub(crate) fn check<T: crate::Real>(
         Ok(value)
     } else {
         Err(ParamError::new(field, index, value, range.expected))
+    }
+}
+
+/// Checks the values of one registry row: `get(i)` for each element of its `shape` (`branches`
+/// elements for a per-branch row), skipping the elements the parameters do not have.
+#[inline(always)]
+pub(crate) fn check_row<T: crate::Real>(
+    field: ParamField,
+    shape: Shape,
+    branches: usize,
+    range: &Range,
+    get: impl Fn(usize) -> Option<T>,
+) -> Result<(), ParamError> {
+    let (len, indexed) = match shape {
+        Shape::Scalar => (1, false),
+        Shape::List(n) => (n, true),
+        Shape::PerBranch => (branches, true),
+    };
+    for i in 0..len {
+        if let Some(value) = get(i) {
+            let value = value.to_f64();
+            if !range.contains(value) {
+                return Err(rejected(field, indexed.then_some(i), value, range.expected));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The error of a rejected value: out of line, so that a check that passes costs one
+/// comparison chain.
+#[cold]
+#[inline(never)]
+fn rejected(
+    field: ParamField,
+    index: Option<usize>,
+    value: f64,
+    expected: &'static str,
+) -> ParamError {
+    ParamError {
+        field,
+        index,
+        value,
+        expected,
     }
 }
 

@@ -2,13 +2,12 @@
 
 use crate::breakdown::Breakdown;
 use crate::circuit::{Circuit, DiodeLaw};
-use crate::error::{check, ParamError};
+use crate::error::ParamError;
 use crate::leakage::Leakage;
 use crate::loading::Loading;
 use crate::material::Material;
 use crate::permittivity::Permittivity;
 use crate::real::Real;
-use crate::registry::{ParamField, Shape};
 
 /// The membrane's reference dimensions: L0 × L0 × H0.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -261,7 +260,7 @@ impl<T: Real, const N: usize> Params<T, N> {
         }
     }
 
-    /// Checks every field against its range in the registry ([`ParamField::range`]), then the
+    /// Checks every field against its range in the registry ([`crate::ParamField::range`]), then the
     /// constraints between fields (the permittivity's denominator); the error names the first
     /// invalid one (fields in registry order, elements in index order).
     ///
@@ -279,21 +278,7 @@ impl<T: Real, const N: usize> Params<T, N> {
     /// assert_eq!(e.name(), "material.branches[].beta");
     /// ```
     pub fn validate(&self) -> Result<(), ParamError> {
-        for &field in ParamField::ALL {
-            let (Some(range), Some(shape)) = (field.range(), field.shape()) else {
-                continue;
-            };
-            let (len, indexed) = match shape {
-                Shape::Scalar => (1, false),
-                Shape::List(n) => (n, true),
-                Shape::PerBranch => (N, true),
-            };
-            for i in 0..len {
-                if let Some(value) = self.real(field, i) {
-                    check(field, indexed.then_some(i), value, &range)?;
-                }
-            }
-        }
+        self.check_reals()?;
         self.permittivity.check_denominator()
     }
 }

@@ -90,6 +90,20 @@ macro_rules! fields {
         ];
 
         impl<T: Real, const N: usize> Params<T, N> {
+            /// Checks every real field against its row's range, rows in registry order and
+            /// elements in index order; the error names the first invalid one. One check per
+            /// row, each reading its field directly: with parameters known when the firmware
+            /// is built, every check folds away, where a loop over [`ParamField::ALL`]
+            /// dispatching on the field kept all of them (and the names) in the image.
+            #[inline]
+            pub(crate) fn check_reals(&self) -> Result<(), crate::ParamError> {
+                $( {
+                    let get = |$gp: &Self, $gi: usize| -> Option<T> { $get };
+                    crate::error::check_row(ParamField::$rv, $rsh, N, &$rr, |i| get(self, i))?;
+                } )*
+                Ok(())
+            }
+
             /// The value of a real field (element `index` of a list or branch field; 0 for a
             /// scalar); `None` for a choice, a missing element, or an electrostrictive
             /// coefficient of a constant permittivity (and the reverse).
