@@ -5,11 +5,9 @@ use std::path::Path;
 
 use crate::firmware::{build_firmware, image};
 
-/// Flash the model may take in the image, bytes: the measured 18 096 B of the step with the
-/// margins from its own quantities, E_B's one logarithm and the model's fields laid out for
-/// the M4F's load offsets, plus 5 %. The target of 16 KiB ([`FLASH_TARGET`]) is not met:
-/// printed, not asserted (BENCHMARKS.md says where the bytes go).
-const FLASH_BUDGET: usize = 19_010;
+/// Flash the model may take in the image, bytes: the measured 15 364 B (validation as one
+/// check per registry row, which folds away for parameters known at build time) plus 3 %.
+const FLASH_BUDGET: usize = 15_825;
 
 /// The flash target for the model, bytes.
 const FLASH_TARGET: usize = 16 * 1024;
