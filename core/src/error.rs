@@ -80,7 +80,7 @@ pub(crate) fn check<T: crate::Real>(
     if range.contains(value.to_f64()) {
         Ok(value)
     } else {
-        Err(rejected(field, index, value.to_f64(), range.expected))
+        Err(ParamError::new(field, index, value, range.expected))
     }
 }
 

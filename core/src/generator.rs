@@ -324,36 +324,49 @@ impl<T: Real, const N: usize> Generator<T, N> {
     }
 }
 
-/// The initial state's checks, naming the field.
+/// The initial state's checks, naming the field (each a registry-style row check, whose
+/// error is built out of line).
 fn check_initial<T: Real, const N: usize>(
     params: &Params<T, N>,
     initial: &InitialState<T, N>,
 ) -> Result<(), ParamError> {
+    use crate::error::check_row;
+    use crate::registry::{Range, Shape};
     let o = &params.options;
-    crate::error::within(
+    let (lo, hi) = (o.stretch_min.to_f64(), o.stretch_max.to_f64());
+    let expected = "within [options.stretch_min, options.stretch_max]";
+    let stretch = Range::closed(lo, hi, expected);
+    check_row(
         ParamField::InitialStretch,
-        initial.stretch,
-        o.stretch_min.to_f64(),
-        o.stretch_max.to_f64(),
-        "within [options.stretch_min, options.stretch_max]",
+        Shape::Scalar,
+        1,
+        &stretch,
+        |_| Some(initial.stretch),
     )?;
     for lv in initial.viscous_stretch {
-        crate::error::positive(ParamField::InitialViscousStretch, lv)?;
+        check_row(
+            ParamField::InitialViscousStretch,
+            Shape::Scalar,
+            1,
+            &Range::POSITIVE,
+            |_| Some(lv),
+        )?;
     }
-    if !initial.charge_c.is_finite() {
-        return Err(ParamError::new(
-            ParamField::InitialCharge,
-            None,
-            initial.charge_c,
-            "finite",
-        ));
-    }
-    crate::error::within(
+    check_row(
+        ParamField::InitialCharge,
+        Shape::Scalar,
+        1,
+        &Range::FINITE,
+        |_| Some(initial.charge_c),
+    )?;
+    let max = o.battery_max_v.to_f64();
+    let battery = Range::closed(-max, max, "within +-options.battery_max_v");
+    check_row(
         ParamField::InitialBattery,
-        initial.battery_v,
-        -o.battery_max_v.to_f64(),
-        o.battery_max_v.to_f64(),
-        "within +-options.battery_max_v",
+        Shape::Scalar,
+        1,
+        &battery,
+        |_| Some(initial.battery_v),
     )?;
     Ok(())
 }
