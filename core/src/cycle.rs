@@ -215,7 +215,7 @@ impl<T: Real> CycleTracker<T> {
         // A cycle that closed on the last step and is not settled yet: what settling will do.
         let empty = Partial::empty();
         let pending = if self.settling {
-            total.merge(&pending.energies);
+            total.merge(&pending.total());
             if let Some(o) = offset.take() {
                 total.merge_negated(o);
             }
@@ -323,12 +323,12 @@ impl<T: Real> CycleTracker<T> {
     #[cold]
     #[inline(never)]
     fn close(&mut self) -> bool {
-        // The finished cycle is totalled and read in place; the pending part becomes the current
-        // one by the flip of `open`, and the finished one, now in the pending slot, is folded
-        // into the window and emptied at the next maximum (`settle`). Nothing is copied: copies
-        // were a third of the largest step's bookkeeping.
-        let finished = &mut self.parts[self.open & 1];
-        finished.close_block();
+        // The finished cycle is totalled in registers and read in place; the pending part
+        // becomes the current one by the flip of `open`, and the finished one, now in the
+        // pending slot, is folded into the window and emptied at the next maximum (`settle`),
+        // which totals it again by the same operations. Nothing is copied or stored back: the
+        // boundary writes only the summary.
+        let finished = &self.parts[self.open & 1];
         let start = self.boundary_time;
         let had_boundary = self.has_boundary;
         self.has_boundary = true;
@@ -338,7 +338,7 @@ impl<T: Real> CycleTracker<T> {
             self.last = Some(CycleSummary {
                 start_s: start,
                 duration_s: self.candidate_time - start,
-                energies: finished.energies.value(),
+                energies: finished.total_value(),
                 min_stress_pa: worst.min_stress_pa,
                 stretch_min: finished.stretch_min,
                 stretch_max,
@@ -367,7 +367,7 @@ impl<T: Real> CycleTracker<T> {
         }
         self.settling = false;
         let closed = &mut self.parts[(self.open ^ 1) & 1];
-        self.closed_since_mark.merge(&closed.energies);
+        self.closed_since_mark.merge(&closed.total_inline());
         if let Some(offset) = &self.mark_offset {
             self.closed_since_mark.merge_negated(offset);
         }

@@ -89,7 +89,7 @@ impl<T: Real> CycleTracker<T> {
         self.head.as_ref()
     }
 
-    /// At the first boundary: keeps the part it closed (its block already folded in) as the head.
+    /// At the first boundary: keeps the part it closed as the head.
     pub(super) fn keep_head(&mut self) {
         let part = &self.parts[self.open & 1];
         if part.is_empty() {
@@ -98,7 +98,7 @@ impl<T: Real> CycleTracker<T> {
         let head = OpenCycle {
             start_s: T::ZERO,
             opens_at_minimum: false,
-            energies: part.energies.value(),
+            energies: part.total_value(),
             extremes: part.worst,
             stretch_min: part.stretch_min,
             stretch_max: part.stretch_max,

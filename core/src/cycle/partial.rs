@@ -76,15 +76,23 @@ impl<T: Real> Partial<T> {
         self.block = Energies::default();
         self.block_len = 0;
     }
-    /// Folds the open block into the compensated sums, unscaled by its length as
-    /// [`Partial::total`] folds it (the sums are then that total; the part is left for emptying).
+    /// The energies in J, the open block included: the operations of [`Partial::total`]
+    /// followed by its value, kept in registers (nothing is stored back), for a boundary that
+    /// reads the finished part in place.
     #[inline(always)]
-    pub(super) fn close_block(&mut self) {
-        self.energies.add(&self.block_scales.apply(&self.block));
+    pub(super) fn total_value(&self) -> Energies<T> {
+        let mut e = self.energies;
+        e.add(&self.block_scales.apply(&self.block));
+        e.value()
     }
     /// The compensated total, the open block included.
     #[inline(never)]
     pub(super) fn total(&self) -> EnergyAccumulator<T> {
+        self.total_inline()
+    }
+    /// [`Partial::total`] inlined, for the one caller on a step's path (settling a boundary).
+    #[inline(always)]
+    pub(super) fn total_inline(&self) -> EnergyAccumulator<T> {
         let mut e = self.energies;
         e.add(&self.block_scales.apply(&self.block));
         e
