@@ -53,9 +53,13 @@ impl<T: Real> Partial<T> {
         if self.block_len >= BLOCK {
             self.flush();
         }
-        self.worst = self.worst.worst(x);
-        self.stretch_min = self.stretch_min.min(stretch);
-        self.stretch_max = self.stretch_max.max(stretch);
+        let w = &mut self.worst;
+        lower_to(&mut w.min_stress_pa, x.min_stress_pa);
+        raise_to(&mut w.field_v_per_m, x.field_v_per_m);
+        raise_to(&mut w.field_ratio, x.field_ratio);
+        raise_to(&mut w.instability, x.instability);
+        lower_to(&mut self.stretch_min, stretch);
+        raise_to(&mut self.stretch_max, stretch);
     }
     /// Closes the open block and starts one with a new step length (rare: dt changed).
     #[cold]
@@ -105,5 +109,22 @@ impl<T: Real> Partial<T> {
         self.worst = self.worst.worst(&o.worst);
         self.stretch_min = self.stretch_min.min(o.stretch_min);
         self.stretch_max = self.stretch_max.max(o.stretch_max);
+    }
+}
+
+/// `*slot = slot.min(x)` ([`Real::min`]: `x` unless `*slot < x`), written as a store that only
+/// a new extreme makes: most steps set none, and a skipped store is cheaper than a select.
+#[inline(always)]
+fn lower_to<T: Real>(slot: &mut T, x: T) {
+    if !(*slot < x) {
+        *slot = x;
+    }
+}
+
+/// `*slot = slot.max(x)` ([`Real::max`]: `x` unless `*slot > x`), stored only when it changes.
+#[inline(always)]
+fn raise_to<T: Real>(slot: &mut T, x: T) {
+    if !(*slot > x) {
+        *slot = x;
     }
 }
