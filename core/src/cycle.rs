@@ -368,7 +368,7 @@ impl<T: Real> CycleTracker<T> {
         }
         self.settling = false;
         let closed = &mut self.parts[(self.open ^ 1) & 1];
-        self.closed_since_mark.merge(&closed.total_inline());
+        self.closed_since_mark.merge(&closed.total());
         if let Some(offset) = &self.mark_offset {
             self.closed_since_mark.merge_negated(offset);
         }

@@ -92,11 +92,6 @@ impl<T: Real> Partial<T> {
     /// The compensated total, the open block included.
     #[inline(never)]
     pub(super) fn total(&self) -> EnergyAccumulator<T> {
-        self.total_inline()
-    }
-    /// [`Partial::total`] inlined, for the one caller on a step's path (settling a boundary).
-    #[inline(always)]
-    pub(super) fn total_inline(&self) -> EnergyAccumulator<T> {
         let mut e = self.energies;
         e.add(&self.block_scales.apply(&self.block));
         e
