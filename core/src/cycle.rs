@@ -261,7 +261,6 @@ impl<T: Real> CycleTracker<T> {
         raw: Energies<T>,
         stress: &StepExtremes<T>,
     ) -> bool {
-        let half_h = T::from_f64(0.5) * dt_s;
         // Which part the step joins: the pending one while λ is above the candidate minimum.
         let to_pending = match self.phase {
             Phase::SeekingMinimum => {
@@ -289,7 +288,7 @@ impl<T: Real> CycleTracker<T> {
             }
         };
         let part = &mut self.parts[(self.open ^ to_pending as usize) & 1];
-        part.add(raw, half_h, &self.scales, stress, stretch);
+        part.add(raw, dt_s, &self.scales, stress, stretch);
         if to_pending && stretch > self.extreme + self.hysteresis {
             self.phase = Phase::SeekingMaximum;
             self.extreme = stretch;

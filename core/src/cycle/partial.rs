@@ -6,7 +6,7 @@ use crate::real::Real;
 
 /// Steps summed plainly before their block joins the compensated sums: a block of 16 loses at
 /// most ~16 roundings of its own size, and the compensated add runs once per block, not per step.
-const BLOCK: u8 = 16;
+const BLOCK: u32 = 16;
 
 /// Per-cycle accumulation of what happened since the opening boundary.
 /// The per-step fields first (`repr(C)`), the compensated sums of the flushed blocks last.
@@ -15,9 +15,12 @@ const BLOCK: u8 = 16;
 pub(super) struct Partial<T> {
     /// Unscaled increments of the open block (see [`EnergyScales`]), all of one step length.
     pub(super) block: Energies<T>,
+    /// The step length h of the open block, s (compared each step; its ½h is in the scales).
+    pub(super) block_step_s: T,
     /// The factors of the open block.
     pub(super) block_scales: EnergyScales<T>,
-    pub(super) block_len: u8,
+    /// Steps in the open block (a full word: no narrowing on the step's path).
+    pub(super) block_len: u32,
     pub(super) worst: StepExtremes<T>,
     pub(super) stretch_min: T,
     pub(super) stretch_max: T,
@@ -29,6 +32,7 @@ impl<T: Real> Partial<T> {
         Self {
             energies: EnergyAccumulator::new(),
             block: Energies::default(),
+            block_step_s: T::ZERO,
             block_scales: EnergyScales::default(),
             block_len: 0,
             worst: StepExtremes::none(),
@@ -40,13 +44,13 @@ impl<T: Real> Partial<T> {
     pub(super) fn add(
         &mut self,
         raw: Energies<T>,
-        half_step_s: T,
+        step_s: T,
         scales: &EnergyScales<T>,
         x: &StepExtremes<T>,
         stretch: T,
     ) {
-        if self.block_scales.half_step_s != half_step_s {
-            self.start_block(half_step_s, scales);
+        if self.block_step_s != step_s {
+            self.start_block(step_s, scales);
         }
         self.block.accumulate(&raw);
         self.block_len += 1;
@@ -64,12 +68,13 @@ impl<T: Real> Partial<T> {
     /// Closes the open block and starts one with a new step length (rare: dt changed).
     #[cold]
     #[inline(never)]
-    fn start_block(&mut self, half_step_s: T, scales: &EnergyScales<T>) {
+    fn start_block(&mut self, step_s: T, scales: &EnergyScales<T>) {
         if self.block_len > 0 {
             self.flush();
         }
+        self.block_step_s = step_s;
         self.block_scales = EnergyScales {
-            half_step_s,
+            half_step_s: T::from_f64(0.5) * step_s,
             ..*scales
         };
     }
