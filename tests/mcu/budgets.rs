@@ -5,19 +5,19 @@ use crate::records::{get, line_with, number};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
-/// start from its closed-form bounds, VE's carried arctangent, the single range tests and the
-/// margins from the step's own stresses (`budget` image: HYP 567.9 / 1015, VC 675.1 / 1126,
-/// VE 727.5 / 1171; BENCHMARKS.md has the
+/// start from its closed-form bounds, VE's carried arctangent, the single range tests, the
+/// margins from the step's own stresses and the cycle tracker's boundary totalled in registers
+/// (`budget` image: HYP 556.2 / 998, VC 659.1 / 1105, VE 711.5 / 1145; BENCHMARKS.md has the
 /// figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 585, 1066), ("VC", 696, 1183), ("VE", 750, 1230)];
+    [("HYP", 573, 1048), ("VC", 679, 1161), ("VE", 733, 1203)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
 const TARGETS: [(&str, u32); 3] = [("HYP", 330), ("VC", 420), ("VE", 450)];
 
-/// Stack one step may use, bytes (measured: 304 B HYP, 328 B VC and VE).
+/// Stack one step may use, bytes (measured: 312 B HYP, 336 B VC and VE).
 const STACK_BUDGET: usize = 512;
 
 #[test]
