@@ -113,7 +113,9 @@ impl<T: Real> Partial<T> {
 }
 
 /// `*slot = slot.min(x)` ([`Real::min`]: `x` unless `*slot < x`), written as a store that only
-/// a new extreme makes: most steps set none, and a skipped store is cheaper than a select.
+/// a new extreme makes: most steps set none, and a skipped store is cheaper than a select. The
+/// negated comparison is meant: a NaN `*slot` takes `x`, as `Real::min` gives it.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
 fn lower_to<T: Real>(slot: &mut T, x: T) {
     if !(*slot < x) {
@@ -122,6 +124,7 @@ fn lower_to<T: Real>(slot: &mut T, x: T) {
 }
 
 /// `*slot = slot.max(x)` ([`Real::max`]: `x` unless `*slot > x`), stored only when it changes.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
 fn raise_to<T: Real>(slot: &mut T, x: T) {
     if !(*slot > x) {
