@@ -148,6 +148,9 @@ pub struct CycleTracker<T> {
     /// minimum again (the first step that can write the pending part), so that the closing step
     /// does not carry that work too.
     settling: bool,
+    /// A step joined the pending part since it was last emptied or became the current one
+    /// (read on every new candidate minimum instead of the part's own emptiness).
+    pending_used: bool,
     has_boundary: bool,
     /// ½V0 and ½mV0 (½h is given with each step and kept per block).
     scales: EnergyScales<T>,
@@ -195,6 +198,7 @@ impl<T: Real> CycleTracker<T> {
             closed_since_mark: EnergyAccumulator::new(),
             mark_offset: None,
             settling: false,
+            pending_used: false,
             head: None,
         }
     }
@@ -268,11 +272,12 @@ impl<T: Real> CycleTracker<T> {
                     // A new candidate minimum: everything up to it belongs to the current cycle.
                     self.extreme = stretch;
                     self.candidate_time = time;
-                    if !self.parts[(self.open ^ 1) & 1].is_empty() {
+                    if self.pending_used {
                         self.absorb_pending();
                     }
                     false
                 } else {
+                    self.pending_used = true;
                     true
                 }
             }
@@ -316,6 +321,7 @@ impl<T: Real> CycleTracker<T> {
         let (current, pending) = if self.open == 0 { (a, b) } else { (b, a) };
         current.merge(pending);
         *pending = Partial::empty();
+        self.pending_used = false;
     }
 
     /// Closes the cycle at the candidate minimum; `true` if it was a complete cycle (the
@@ -353,6 +359,7 @@ impl<T: Real> CycleTracker<T> {
         }
         self.open ^= 1;
         self.settling = true;
+        self.pending_used = false;
         had_boundary
     }
 
