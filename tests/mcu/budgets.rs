@@ -7,11 +7,11 @@ use crate::records::{get, line_with, number};
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
 /// start from its closed-form bounds, VE's carried arctangent, the single range tests, the
 /// margins from the step's own stresses and the cycle tracker's boundary totalled in registers
-/// (`budget` image: HYP 556.2 / 998, VC 659.1 / 1105, VE 711.5 / 1145; BENCHMARKS.md has the
+/// (`budget` image: HYP 549.9 / 995, VC 656.6 / 1104, VE 709.0 / 1145; BENCHMARKS.md has the
 /// figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 573, 1048), ("VC", 679, 1161), ("VE", 733, 1203)];
+    [("HYP", 567, 1045), ("VC", 677, 1160), ("VE", 731, 1203)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
