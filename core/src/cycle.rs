@@ -220,7 +220,7 @@ impl<T: Real> CycleTracker<T> {
         // A cycle that closed on the last step and is not settled yet: what settling will do.
         let empty = Partial::empty();
         let pending = if self.settling {
-            total.merge(&pending.total());
+            total.merge(&pending.energies);
             if let Some(o) = offset.take() {
                 total.merge_negated(o);
             }
@@ -329,22 +329,23 @@ impl<T: Real> CycleTracker<T> {
     #[cold]
     #[inline(never)]
     fn close(&mut self) -> bool {
-        // The finished cycle is totalled in registers and read in place; the pending part
-        // becomes the current one by the flip of `open`, and the finished one, now in the
-        // pending slot, is folded into the window and emptied at the next maximum (`settle`),
-        // which totals it again by the same operations. Nothing is copied or stored back: the
-        // boundary writes only the summary.
-        let finished = &self.parts[self.open & 1];
+        // The finished cycle is totalled in registers (its sums stored back) and read in place;
+        // the pending part becomes the current one by the flip of `open`, and the finished one,
+        // now in the pending slot, is merged into the window and emptied at the next maximum
+        // (`settle`). Nothing is copied; the first boundary folds nothing unless there is a
+        // head to keep.
+        let finished = &mut self.parts[self.open & 1];
         let start = self.boundary_time;
         let had_boundary = self.has_boundary;
         self.has_boundary = true;
         self.boundary_time = self.candidate_time;
         if had_boundary {
+            let energies = finished.fold_block();
             let (worst, stretch_max) = (finished.worst, finished.stretch_max);
             self.last = Some(CycleSummary {
                 start_s: start,
                 duration_s: self.candidate_time - start,
-                energies: finished.total_value(),
+                energies,
                 min_stress_pa: worst.min_stress_pa,
                 stretch_min: finished.stretch_min,
                 stretch_max,
@@ -374,7 +375,7 @@ impl<T: Real> CycleTracker<T> {
         }
         self.settling = false;
         let closed = &mut self.parts[(self.open ^ 1) & 1];
-        self.closed_since_mark.merge(&closed.total());
+        self.closed_since_mark.merge(&closed.energies);
         if let Some(offset) = &self.mark_offset {
             self.closed_since_mark.merge_negated(offset);
         }

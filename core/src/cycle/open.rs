@@ -90,16 +90,19 @@ impl<T: Real> CycleTracker<T> {
         self.head.as_ref()
     }
 
-    /// At the first boundary: keeps the part it closed as the head.
+    /// At the first boundary: keeps the part it closed as the head (its block folded into its
+    /// sums, as a closed cycle's is; an empty part has nothing to fold).
     pub(super) fn keep_head(&mut self, start_s: T) {
-        let part = &self.parts[self.open & 1];
+        let part = &mut self.parts[self.open & 1];
         if part.is_empty() {
             return;
         }
+        let energies = part.fold_block();
+        let part = &self.parts[self.open & 1];
         let head = OpenCycle {
             start_s,
             opens_at_minimum: false,
-            energies: part.total_value(),
+            energies,
             extremes: part.worst,
             stretch_min: part.stretch_min,
             stretch_max: part.stretch_max,

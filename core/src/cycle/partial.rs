@@ -85,13 +85,14 @@ impl<T: Real> Partial<T> {
         self.block = Energies::default();
         self.block_len = 0;
     }
-    /// The energies in J, the open block included: the operations of [`Partial::total`]
-    /// followed by its value, kept in registers (nothing is stored back), for a boundary that
-    /// reads the finished part in place.
+    /// Folds the open block into the compensated sums, which then hold the part's total (the
+    /// block is left as it is: the part is closed and only emptied after this), and returns
+    /// their value in J: the operations of [`Partial::total`] and its value, in registers.
     #[inline(always)]
-    pub(super) fn total_value(&self) -> Energies<T> {
+    pub(super) fn fold_block(&mut self) -> Energies<T> {
         let mut e = self.energies;
         e.add(&self.block_scales.apply(&self.block));
+        self.energies = e;
         e.value()
     }
     /// The compensated total, the open block included.
