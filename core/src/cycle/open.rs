@@ -97,7 +97,9 @@ impl<T: Real> CycleTracker<T> {
         if part.is_empty() {
             return;
         }
-        let energies = part.fold_block();
+        // Once a run: the out-of-line total rather than a second inlined fold (flash).
+        part.energies = part.total();
+        let energies = part.energies.value();
         let part = &self.parts[self.open & 1];
         let head = OpenCycle {
             start_s,
