@@ -7,7 +7,7 @@ use crate::records::{get, line_with, number};
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
 /// start from its closed-form bounds, VE's carried arctangent, the single range tests, the
 /// margins from the step's own stresses and the cycle tracker's boundary totalled in registers
-/// (`budget` image: HYP 549.9 / 995, VC 656.6 / 1104, VE 709.0 / 1145; BENCHMARKS.md has the
+/// (`budget` image: HYP 549.9 / 995, VC 656.5 / 1104, VE 709.0 / 1145; BENCHMARKS.md has the
 /// figures before) plus 3 % on the average and 5 % on the largest step, rounded up. They guard
 /// against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
@@ -17,7 +17,7 @@ const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
 const TARGETS: [(&str, u32); 3] = [("HYP", 330), ("VC", 420), ("VE", 450)];
 
-/// Stack one step may use, bytes (measured: 312 B HYP, 336 B VC and VE).
+/// Stack one step may use, bytes (measured: 304 B HYP, 328 B VC and VE).
 const STACK_BUDGET: usize = 512;
 
 #[test]
