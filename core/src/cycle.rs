@@ -148,6 +148,9 @@ pub struct CycleTracker<T> {
     /// minimum again (the first step that can write the pending part), so that the closing step
     /// does not carry that work too.
     settling: bool,
+    /// A step joined the pending part since it was last emptied or became the current one
+    /// (read on every new candidate minimum instead of the part's own emptiness).
+    pending_used: bool,
     has_boundary: bool,
     /// ½V0 and ½mV0 (½h is given with each step and kept per block).
     scales: EnergyScales<T>,
@@ -195,6 +198,7 @@ impl<T: Real> CycleTracker<T> {
             closed_since_mark: EnergyAccumulator::new(),
             mark_offset: None,
             settling: false,
+            pending_used: false,
             head: None,
         }
     }
@@ -261,7 +265,6 @@ impl<T: Real> CycleTracker<T> {
         raw: Energies<T>,
         stress: &StepExtremes<T>,
     ) -> bool {
-        let half_h = T::from_f64(0.5) * dt_s;
         // Which part the step joins: the pending one while λ is above the candidate minimum.
         let to_pending = match self.phase {
             Phase::SeekingMinimum => {
@@ -269,11 +272,12 @@ impl<T: Real> CycleTracker<T> {
                     // A new candidate minimum: everything up to it belongs to the current cycle.
                     self.extreme = stretch;
                     self.candidate_time = time;
-                    if !self.parts[(self.open ^ 1) & 1].is_empty() {
+                    if self.pending_used {
                         self.absorb_pending();
                     }
                     false
                 } else {
+                    self.pending_used = true;
                     true
                 }
             }
@@ -289,7 +293,7 @@ impl<T: Real> CycleTracker<T> {
             }
         };
         let part = &mut self.parts[(self.open ^ to_pending as usize) & 1];
-        part.add(raw, half_h, &self.scales, stress, stretch);
+        part.add(raw, dt_s, &self.scales, stress, stretch);
         if to_pending && stretch > self.extreme + self.hysteresis {
             self.phase = Phase::SeekingMaximum;
             self.extreme = stretch;
@@ -317,6 +321,7 @@ impl<T: Real> CycleTracker<T> {
         let (current, pending) = if self.open == 0 { (a, b) } else { (b, a) };
         current.merge(pending);
         *pending = Partial::empty();
+        self.pending_used = false;
     }
 
     /// Closes the cycle at the candidate minimum; `true` if it was a complete cycle (the
@@ -324,22 +329,23 @@ impl<T: Real> CycleTracker<T> {
     #[cold]
     #[inline(never)]
     fn close(&mut self) -> bool {
-        // The finished cycle is totalled and read in place; the pending part becomes the current
-        // one by the flip of `open`, and the finished one, now in the pending slot, is folded
-        // into the window and emptied at the next maximum (`settle`). Nothing is copied: copies
-        // were a third of the largest step's bookkeeping.
+        // The finished cycle is totalled in registers (its sums stored back) and read in place;
+        // the pending part becomes the current one by the flip of `open`, and the finished one,
+        // now in the pending slot, is merged into the window and emptied at the next maximum
+        // (`settle`). Nothing is copied; the first boundary folds nothing unless there is a
+        // head to keep.
         let finished = &mut self.parts[self.open & 1];
-        finished.close_block();
         let start = self.boundary_time;
         let had_boundary = self.has_boundary;
         self.has_boundary = true;
         self.boundary_time = self.candidate_time;
         if had_boundary {
+            let energies = finished.fold_block();
             let (worst, stretch_max) = (finished.worst, finished.stretch_max);
             self.last = Some(CycleSummary {
                 start_s: start,
                 duration_s: self.candidate_time - start,
-                energies: finished.energies.value(),
+                energies,
                 min_stress_pa: worst.min_stress_pa,
                 stretch_min: finished.stretch_min,
                 stretch_max,
@@ -354,6 +360,7 @@ impl<T: Real> CycleTracker<T> {
         }
         self.open ^= 1;
         self.settling = true;
+        self.pending_used = false;
         had_boundary
     }
 
