@@ -103,7 +103,8 @@ impl WindowEvents {
 
 /// The run for one compiled (T, N): the inputs of a chunk of steps are evaluated first (the
 /// excitation's arithmetic apart from the step's dependent chain) or read from the drive's table
-/// of one period ([`StepInputs`]), then the chunk goes through [`Generator::run`]. Chunks end at
+/// of one period ([`StepInputs`]), then the chunk goes through [`Generator::run`], or through
+/// [`Generator::run_unaccounted`] in a warm-up whose energies nobody reads (`warm_up`). Chunks end at
 /// window events and at the steps a grid samples, which need the model between steps, so a full
 /// output is built only for a sampled step and the step loop tests no step against the grids.
 fn run_typed<T: Real, const N: usize>(
@@ -124,12 +125,23 @@ fn run_typed<T: Real, const N: usize>(
     let mut events = WindowEvents::new(request);
     let mut windows = Vec::with_capacity(request.windows.len());
     progress.start(request.steps, "core");
+    let hysteresis = model.params().options.cycle_hysteresis;
+    let warm = crate::warm_up::unaccounted_steps(request, inputs.period_swing(), hysteresis);
     let mut first = 1;
     while first <= request.steps {
-        let stop = events.next_step().min(tally.next_sample()).max(first);
+        let warm_end = if first <= warm { warm } else { u64::MAX };
+        let stop = events
+            .next_step()
+            .min(tally.next_sample())
+            .min(warm_end)
+            .max(first);
         let chunk = inputs.chunk(first, request.steps.min(stop));
         let last = first + chunk.len() as u64 - 1;
-        model.run(chunk.iter().copied(), |g, flags| tally.step(g, flags));
+        if last <= warm {
+            model.run_unaccounted(chunk.iter().copied(), |g, flags| tally.step(g, flags));
+        } else {
+            model.run(chunk.iter().copied(), |g, flags| tally.step(g, flags));
+        }
         tally.sample(last, &model);
         events.handle(last, &mut model, &mut windows);
         if last / PROGRESS_STRIDE != (first - 1) / PROGRESS_STRIDE {

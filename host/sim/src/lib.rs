@@ -30,6 +30,7 @@ pub mod signal;
 pub mod simulation;
 mod step_inputs;
 pub mod timeseries;
+mod warm_up;
 
 pub use deg_core as core;
 pub use deg_core::choice;

@@ -64,6 +64,21 @@ impl<'a, T: Real> StepInputs<'a, T> {
     }
 }
 
+impl<T: Real> StepInputs<'_, T> {
+    /// The tabulated period: its first step, its length in steps and the stretch's swing
+    /// max − min over it; `None` without a table.
+    pub(crate) fn period_swing(&self) -> Option<(u64, u64, T)> {
+        let first = self.table.first()?;
+        let (lo, hi) = self
+            .table
+            .iter()
+            .fold((first.stretch, first.stretch), |(lo, hi), i| {
+                (lo.min(i.stretch), hi.max(i.stretch))
+            });
+        Some((self.from, self.table.len() as u64, hi - lo))
+    }
+}
+
 fn evaluate<T: Real>(excitation: &dyn Excitation, dt_s: f64, k: u64) -> StepInput<T> {
     let t = k as f64 * dt_s;
     StepInput {
