@@ -5,13 +5,15 @@
 //! ```text
 //! cargo build --release -p deg-sim --example profile_host_run
 //! valgrind --tool=callgrind --toggle-collect='*profile_host_run::stepping*' \
-//!     target/release/examples/profile_host_run [ve|hyp] [f32] [host|core]
+//!     target/release/examples/profile_host_run [ve|hyp] [f32] [host|core] [unaccounted]
 //! ```
 //!
 //! `host`: `deg_sim::simulation::run` with the window [200, 201] s sampled at every step, as
 //! `deg cycle` asks for it (the excitation, its table, the tally, the samples and the run's
 //! checks included). `core`: `Generator::run` over the same inputs (evaluated before, outside
-//! the collected function) with the window reset at 200 s, the flags read and nothing else.
+//! the collected function) with the window reset at 200 s, the flags read and nothing else;
+//! with `unaccounted`, its warm-up through `Generator::run_unaccounted` up to 198 s, as the
+//! host's run does it for a request without cycles.
 //! The collected function's instructions divided by 201 000 are the instructions per step.
 use deg_core::{Flags, Generator, InitialState, Real, StepInput};
 use deg_sim::engine::{Engine, Precision};
@@ -71,22 +73,37 @@ fn inputs<T: Real>(drive: &CosineExcitation) -> Vec<StepInput<T>> {
 
 /// ΔE of the window through the core's batch loop alone, J.
 #[inline(never)]
-fn stepping_core<T: Real, const N: usize>(g: &mut Generator<T, N>, inputs: &[StepInput<T>]) -> f64 {
+fn stepping_core<T: Real, const N: usize>(
+    g: &mut Generator<T, N>,
+    inputs: &[StepInput<T>],
+    unaccounted: bool,
+) -> f64 {
     let (warm_up, window) = inputs.split_at(WINDOW as usize);
     let mut seen = Flags::NONE;
-    g.run(warm_up.iter().copied(), |_, f| seen |= f);
+    // Two periods accounted before the window, as the host does (deg_sim's `warm_up`).
+    let (warm_up, lead) = warm_up.split_at(if unaccounted {
+        warm_up.len() - 2_000
+    } else {
+        0
+    });
+    g.run_unaccounted(warm_up.iter().copied(), |_, f| seen |= f);
+    g.run(lead.iter().copied(), |_, f| seen |= f);
     g.reset_window();
     g.run(window.iter().copied(), |_, f| seen |= f);
     black_box(seen);
     g.window().delta_e().to_f64()
 }
 
-fn core_run<T: Real, const N: usize>(spec: &ModelSpec, drive: &CosineExcitation) -> f64 {
+fn core_run<T: Real, const N: usize>(
+    spec: &ModelSpec,
+    drive: &CosineExcitation,
+    unaccounted: bool,
+) -> f64 {
     let inputs = inputs::<T>(drive);
     let initial = drive.stretch(0.0);
     let params = spec.to_params::<T, N>().expect("branch count");
     let mut g = Generator::new(params, InitialState::relaxed(T::from_f64(initial))).expect("model");
-    stepping_core(&mut g, &inputs)
+    stepping_core(&mut g, &inputs, unaccounted)
 }
 
 fn main() {
@@ -104,12 +121,13 @@ fn main() {
     };
     let spec = ModelSpec::paper(model);
     let drive = CosineExcitation::paper(3.0, 0.5, 1.0, 1000.0);
+    let u = has("unaccounted");
     let delta_e = match (has("core"), model, precision) {
         (false, ..) => stepping_host(&spec, &drive, precision),
-        (true, PaperModel::Hyp, Precision::F64) => core_run::<f64, 0>(&spec, &drive),
-        (true, PaperModel::Hyp, Precision::F32) => core_run::<f32, 0>(&spec, &drive),
-        (true, _, Precision::F64) => core_run::<f64, 1>(&spec, &drive),
-        (true, _, Precision::F32) => core_run::<f32, 1>(&spec, &drive),
+        (true, PaperModel::Hyp, Precision::F64) => core_run::<f64, 0>(&spec, &drive, u),
+        (true, PaperModel::Hyp, Precision::F32) => core_run::<f32, 0>(&spec, &drive, u),
+        (true, _, Precision::F64) => core_run::<f64, 1>(&spec, &drive, u),
+        (true, _, Precision::F32) => core_run::<f32, 1>(&spec, &drive, u),
     };
     println!("{delta_e:e}");
 }
