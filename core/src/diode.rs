@@ -156,7 +156,7 @@ fn evaluate<T: Real>(a: T, b: T, c: T, inv_a: T, x: T, log_form_usable: bool) ->
     if log_form_usable && headroom > b && x > T::from_f64(-30.0) {
         // g = x − ln(headroom/a), g' = 1 + b/headroom; f = headroom (e^g − 1), f > 0 ⇔ g > 0,
         // and a·e^x = headroom·e^g ≈ headroom (1 + g); |f|/scale ≈ |g|·headroom/scale.
-        let g = x - (headroom * inv_a).ln();
+        let g = x - (headroom * inv_a).ln_positive();
         Evaluation {
             log_form: true,
             right_of_root: g > T::ZERO,
@@ -269,7 +269,7 @@ fn start<T: Real>(a: T, b: T, c: T, inv_a: T, upper: T, guess: T) -> T {
     if guess < bound {
         guess.max(-T::MAX)
     } else if bound > T::ONE && c > a {
-        bound.min((c * inv_a).ln())
+        bound.min((c * inv_a).ln_positive())
     } else {
         bound
     }

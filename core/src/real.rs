@@ -18,6 +18,14 @@ pub(crate) mod sealed {
         /// ln2/64 split as (hi, lo) with few bits in hi, for exact range reduction.
         fn ln2_64_split() -> (Self, Self);
     }
+
+    /// The natural logarithm of an argument the caller guarantees positive and normal (the
+    /// diode's Newton iteration, `diode.rs`), without the library's tests for the other cases.
+    pub trait LnPositive: Sized {
+        /// ln x for x positive and normal: bit-identical to the library's logarithm there;
+        /// outside that range finite or NaN garbage, never a panic (see `ln_positive_f32`).
+        fn ln_positive(self) -> Self;
+    }
 }
 
 /// A real scalar: IEEE binary32 or binary64 with the few functions the model needs.
@@ -26,6 +34,7 @@ pub(crate) mod sealed {
 /// are made for those two).
 pub trait Real:
     sealed::Sealed
+    + sealed::LnPositive
     + Copy
     + Debug
     + Default
@@ -268,4 +277,65 @@ impl Real for f32 {
     fn to_bits_u64(self) -> u64 {
         self.to_bits() as u64
     }
+}
+
+impl sealed::LnPositive for f64 {
+    #[inline]
+    fn ln_positive(self) -> Self {
+        // libm's log is inlined into the iteration as it is on x86; nothing to gain here.
+        libm::log(self)
+    }
+}
+
+impl sealed::LnPositive for f32 {
+    #[inline]
+    fn ln_positive(self) -> Self {
+        #[cfg(feature = "micromath")]
+        {
+            micromath::F32Ext::ln(self)
+        }
+        #[cfg(not(feature = "micromath"))]
+        {
+            ln_positive_f32(self)
+        }
+    }
+}
+
+/// ln x for x positive and normal (2⁻¹²⁶ ≤ x < ∞): `libm::logf`'s algorithm (FreeBSD's
+/// e_logf.c: x = 2ᵏ·m with m in [√2/2, √2), ln m from s = (m−1)/(m+1) and a degree-8 odd
+/// polynomial in s) with the same operations in the same order, so bit-identical to it on that
+/// range (tested over it in `tests/ln_positive.rs`), but without its tests for zero, negatives,
+/// subnormals, ∞, NaN and 1.
+///
+/// Why a copy of libm's function: on the Cortex-M4F `logf` is inlined into the diode's Newton
+/// iteration, and its four special-case branches cost ≈ 13 instructions of each iteration the
+/// conducting steps run (up to three per step: the largest single step of the VE model). The
+/// iteration guarantees the range: it takes the logarithm of (c − b·x)/a only where
+/// c − b·x > b > 0 and a > 0, i.e. of a value ≥ b/a ≥ 2.5e-10 (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and
+/// of c/a only where c > a. Outside the range the result is finite or NaN, never a trap:
+/// +∞ gives 128·ln2, the bit arithmetic wraps instead of overflowing.
+#[inline]
+#[allow(clippy::excessive_precision)]
+fn ln_positive_f32(x: f32) -> f32 {
+    // libm's constants as it writes them (the same f32 values).
+    const LN2_HI: f32 = 6.9313812256e-01; // 0x3f317180
+    const LN2_LO: f32 = 9.0580006145e-06; // 0x3717f7d1
+    const LG1: f32 = 0.66666662693; // 0xaaaaaa.0p-24
+    const LG2: f32 = 0.40000972152; // 0xccce13.0p-25
+    const LG3: f32 = 0.28498786688; // 0x91e9ee.0p-25
+    const LG4: f32 = 0.24279078841; // 0xf89e26.0p-26
+                                    // Reduce x into [√2/2, √2): the exponent k and the mantissa m = x·2⁻ᵏ.
+    let ix = x.to_bits().wrapping_add(0x3f80_0000 - 0x3f35_04f3);
+    let k = ((ix >> 23) as i32) - 0x7f;
+    let m = f32::from_bits((ix & 0x007f_ffff) + 0x3f35_04f3);
+    let f = m - 1.;
+    let s = f / (2. + f);
+    let z = s * s;
+    let w = z * z;
+    let t1 = w * (LG2 + w * LG4);
+    let t2 = z * (LG1 + w * LG3);
+    let r = t2 + t1;
+    let hfsq = 0.5 * f * f;
+    let dk = k as f32;
+    s * (hfsq + r) + dk * LN2_LO - hfsq + f + dk * LN2_HI
 }

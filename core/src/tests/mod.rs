@@ -7,4 +7,5 @@ mod compensated;
 mod cycle;
 mod diode;
 mod exp_table;
+mod ln_positive;
 mod registry;

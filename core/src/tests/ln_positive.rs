@@ -1,0 +1,65 @@
+//! The f32 logarithm the diode's iteration uses (`real.rs`, `ln_positive`) against
+//! `libm::logf` over the range the iteration guarantees: positive normal arguments.
+
+use crate::real::sealed::LnPositive;
+
+/// Bit-identical to libm's logf (error bound 0 ulp) at every `stride`-th positive normal f32.
+fn assert_identical_from(first: u32, last: u32, stride: usize) -> u32 {
+    let mut checked = 0;
+    for bits in (first..=last).step_by(stride) {
+        let x = f32::from_bits(bits);
+        let ours = x.ln_positive();
+        let reference = libm::logf(x);
+        assert_eq!(
+            ours.to_bits(),
+            reference.to_bits(),
+            "ln({x:e}) = {ours:e}, libm logf {reference:e}"
+        );
+        checked += 1;
+    }
+    checked
+}
+
+#[test]
+#[cfg(not(feature = "micromath"))]
+fn f32_ln_positive_is_libm_logf_over_the_positive_normal_range() {
+    // From the smallest normal (2^-126) to the largest finite value, a sample of ≈ 4 million.
+    let checked = assert_identical_from(0x0080_0000, 0x7f7f_ffff, 509);
+    assert!(checked > 4_000_000, "{checked}");
+    assert_identical_from(0x7f7f_ffff, 0x7f7f_ffff, 1);
+}
+
+#[test]
+#[cfg(not(feature = "micromath"))]
+fn f32_ln_positive_is_libm_logf_at_every_value_near_its_seams() {
+    // Every value within 2^17 ulps of 1 (where libm returns 0 by a test the copy drops), of
+    // √2/2 and √2 (where the mantissa's reduction switches binade) and of the range the
+    // iteration reaches (≥ 2.5e-10, arguments up to ≈ 1e12 in the paper's case).
+    for centre in [
+        1.0_f32,
+        core::f32::consts::FRAC_1_SQRT_2,
+        core::f32::consts::SQRT_2,
+    ] {
+        let bits = centre.to_bits();
+        assert_identical_from(bits - (1 << 17), bits + (1 << 17), 1);
+    }
+    assert_identical_from(2.5e-10_f32.to_bits(), 1.0e12_f32.to_bits(), 7);
+    assert_eq!(1.0_f32.ln_positive().to_bits(), 0.0_f32.to_bits());
+}
+
+#[test]
+#[cfg(not(feature = "micromath"))]
+fn f32_ln_positive_stays_finite_outside_its_range() {
+    // Outside the guaranteed range the value is unspecified but never ∞ from +∞ nor a trap.
+    assert!(f32::INFINITY.ln_positive().is_finite());
+    let _ = f32::NAN.ln_positive();
+    let _ = (-1.0_f32).ln_positive();
+    let _ = 0.0_f32.ln_positive();
+}
+
+#[test]
+fn f64_ln_positive_is_libm_log() {
+    for x in [2.5e-10_f64, 0.5, 1.0, 2.0, 1.0e12] {
+        assert_eq!(x.ln_positive().to_bits(), libm::log(x).to_bits());
+    }
+}
