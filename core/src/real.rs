@@ -19,12 +19,21 @@ pub(crate) mod sealed {
         fn ln2_64_split() -> (Self, Self);
     }
 
-    /// The natural logarithm of an argument the caller guarantees positive and normal (the
-    /// diode's Newton iteration, `diode.rs`), without the library's tests for the other cases.
-    pub trait LnPositive: Sized {
+    /// Shortcuts the step takes where it knows its argument's range: the natural logarithm of
+    /// an argument the caller guarantees positive and normal (the diode's Newton iteration,
+    /// `diode.rs`) without the library's tests for the other cases, and range tests on the raw
+    /// bits (positive IEEE values order as their bits do), one integer comparison each instead
+    /// of one or two floating-point ones.
+    pub trait Shortcuts: Sized {
         /// ln x for x positive and normal: bit-identical to the library's logarithm there;
         /// outside that range finite or NaN garbage, never a panic (see `ln_positive_f32`).
         fn ln_positive(self) -> Self;
+        /// `0 < self <= hi` for a finite `hi` > 0 (false for NaN).
+        fn positive_at_most(self, hi: Self) -> bool;
+        /// `lo <= self <= hi` for finite 0 < `lo` <= `hi` (false for NaN).
+        fn within_positive(self, lo: Self, hi: Self) -> bool;
+        /// `|self| <= max` for a finite `max` >= 0 (false for NaN).
+        fn abs_at_most(self, max: Self) -> bool;
     }
 }
 
@@ -34,7 +43,7 @@ pub(crate) mod sealed {
 /// are made for those two).
 pub trait Real:
     sealed::Sealed
-    + sealed::LnPositive
+    + sealed::Shortcuts
     + Copy
     + Debug
     + Default
@@ -279,15 +288,42 @@ impl Real for f32 {
     }
 }
 
-impl sealed::LnPositive for f64 {
+/// The bit-pattern range tests of [`sealed::Shortcuts`] for one precision: for non-negative
+/// IEEE values (sign bit clear) the order of the bits as unsigned integers is the order of the
+/// values, +∞ above every finite value and NaN above +∞; a set sign bit puts a negative value
+/// (and −0, and a negative NaN) above them all.
+macro_rules! bit_range_tests {
+    () => {
+        #[inline]
+        fn positive_at_most(self, hi: Self) -> bool {
+            // 0 and −0 wrap to the top; above hi (negatives, NaN included) stays above hi − 1.
+            self.to_bits().wrapping_sub(1) < hi.to_bits()
+        }
+        #[inline]
+        fn within_positive(self, lo: Self, hi: Self) -> bool {
+            // Below lo wraps to the top; a negative value, bits ≥ the sign bit > hi's, stays
+            // above hi − lo after subtracting lo.
+            let lo = lo.to_bits();
+            self.to_bits().wrapping_sub(lo) <= hi.to_bits().wrapping_sub(lo)
+        }
+        #[inline]
+        fn abs_at_most(self, max: Self) -> bool {
+            // The sign bit shifted out: 2|x|'s bits against 2·max's.
+            self.to_bits() << 1 <= max.to_bits() << 1
+        }
+    };
+}
+
+impl sealed::Shortcuts for f64 {
     #[inline]
     fn ln_positive(self) -> Self {
         // libm's log is inlined into the iteration as it is on x86; nothing to gain here.
         libm::log(self)
     }
+    bit_range_tests!();
 }
 
-impl sealed::LnPositive for f32 {
+impl sealed::Shortcuts for f32 {
     #[inline]
     fn ln_positive(self) -> Self {
         #[cfg(feature = "micromath")]
@@ -299,6 +335,7 @@ impl sealed::LnPositive for f32 {
             ln_positive_f32(self)
         }
     }
+    bit_range_tests!();
 }
 
 /// ln x for x positive and normal (2⁻¹²⁶ ≤ x < ∞): `libm::logf`'s algorithm (FreeBSD's

@@ -26,12 +26,11 @@ impl<T: Real, const N: usize> Generator<T, N> {
             battery_v,
             dt_s,
         } = input;
-        // NaN fails every comparison, so it takes the slow path too.
-        if dt_s > T::ZERO
-            && dt_s <= o.dt_max_s
-            && stretch >= o.stretch_min
-            && stretch <= o.stretch_max
-            && battery_v.abs() <= o.battery_max_v
+        // On the bits (the limits are positive and finite: validated at construction), one
+        // integer comparison per input; NaN fails each, so it takes the slow path too.
+        if dt_s.positive_at_most(o.dt_max_s)
+            && stretch.within_positive(o.stretch_min, o.stretch_max)
+            && battery_v.abs_at_most(o.battery_max_v)
         {
             Some(Accepted {
                 h: dt_s,

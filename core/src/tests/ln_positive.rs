@@ -1,7 +1,7 @@
 //! The f32 logarithm the diode's iteration uses (`real.rs`, `ln_positive`) against
 //! `libm::logf` over the range the iteration guarantees: positive normal arguments.
 
-use crate::real::sealed::LnPositive;
+use crate::real::sealed::Shortcuts;
 
 /// Bit-identical to libm's logf (error bound 0 ulp) at every `stride`-th positive normal f32.
 fn assert_identical_from(first: u32, last: u32, stride: usize) -> u32 {

@@ -3,6 +3,7 @@
 //! Tests across crates (physics against the reference solver, the MCU) live in the root
 //! package's tests/.
 
+mod bit_ranges;
 mod compensated;
 mod cycle;
 mod diode;
