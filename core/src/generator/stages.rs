@@ -178,10 +178,18 @@ impl<T: Real, const N: usize> Generator<T, N> {
     #[inline(always)]
     fn charge_update(&mut self, h: T, battery: T, inv_cap: T) -> ChargeUpdate<T> {
         let charge0 = self.charge.value();
-        if h != self.bdf2_cache.0 || self.dt_prev != self.bdf2_cache.1 {
-            let (w, b) = bdf2_coefficients(h, self.dt_prev);
-            self.bdf2_cache = (h, self.dt_prev, w, b * h);
-        }
+        let (weight, bh_bdf2) = if h == self.dt_prev {
+            // A constant step (the usual case): ω = 1, so w = 1/3 and b = 2/3, as
+            // bdf2_coefficients computes them to the bit; only b·h is formed.
+            let (w, b) = EQUAL_STEP_BDF2;
+            (T::from_f64(w), T::from_f64(b) * h)
+        } else {
+            if h != self.bdf2_cache.0 || self.dt_prev != self.bdf2_cache.1 {
+                let (w, b) = bdf2_coefficients(h, self.dt_prev);
+                self.bdf2_cache = (h, self.dt_prev, w, b * h);
+            }
+            (self.bdf2_cache.2, self.bdf2_cache.3)
+        };
         // At a kink or jump of the battery voltage (its step changed by more than the mean of
         // the two steps), or after a jump in Q (the last step moved Q by more than half of
         // itself), BDF2's history would extrapolate what came before and overshoot (by 30 %
@@ -194,7 +202,7 @@ impl<T: Real, const N: usize> Generator<T, N> {
         let (history_weight, bh) = if restart {
             (T::ZERO, h)
         } else {
-            (self.bdf2_cache.2, self.bdf2_cache.3)
+            (weight, bh_bdf2)
         };
         // r = b h/(Rs C); D = 1 + b h κ/C = 1 + r (1 + Rs/Ri); β = b h/(Rs D) and
         // 1 − β/C = (1 + r Rs/Ri)/D, written so that no 1 − (nearly 1) is formed: a stiff step
@@ -326,6 +334,10 @@ impl<T: Real, const N: usize> Generator<T, N> {
     }
 }
 
+/// [`bdf2_coefficients`] at ω = 1: (w, b) = (1/3, 2/3). Each is the same in f32 and f64 as
+/// the function's own operations give (1/(1 + 2) rounded, and twice it, exact), tested below.
+const EQUAL_STEP_BDF2: (f64, f64) = (1.0 / 3.0, 2.0 / 3.0);
+
 /// Weights of the variable-step BDF2 formula Q1 = Q0 + w (Q0 − Q−1) + b h Q̇1, for step ratio
 /// ω = h/h_prev: w = ω²/(1 + 2ω), b = (1 + ω)/(1 + 2ω). Backward Euler (w = 0, b = 1) when there
 /// is no previous step or ω > 2 (BDF2 is zero-stable only for ω < 1 + √2).
@@ -337,5 +349,28 @@ fn bdf2_coefficients<T: Real>(h: T, h_prev: T) -> (T, T) {
         (w * w * inv, (T::ONE + w) * inv)
     } else {
         (T::ZERO, T::ONE)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{bdf2_coefficients, EQUAL_STEP_BDF2};
+    use crate::real::Real;
+
+    fn equal_step_weights_are_the_formulas<T: Real>() {
+        let (w, b) = EQUAL_STEP_BDF2;
+        for h in [1.0e-9, 1.0e-4, 1.0e-3, 0.1, 1.0, 3.0, 1.0e3] {
+            let h = T::from_f64(h);
+            let (w_h, b_h) = bdf2_coefficients(h, h);
+            assert_eq!(w_h.to_bits_u64(), T::from_f64(w).to_bits_u64());
+            let bh = (T::from_f64(b) * h).to_bits_u64();
+            assert_eq!((b_h * h).to_bits_u64(), bh, "{h:?}");
+        }
+    }
+
+    #[test]
+    fn equal_step_bdf2_weights_are_the_formulas_bits_in_both_precisions() {
+        equal_step_weights_are_the_formulas::<f32>();
+        equal_step_weights_are_the_formulas::<f64>();
     }
 }
