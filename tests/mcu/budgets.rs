@@ -7,12 +7,14 @@ use crate::records::{get, line_with, number};
 /// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
 /// start from its closed-form bounds, VE's carried arctangent, the single range tests, the
 /// margins from the step's own stresses, the limit test on min(S1, S2), the output written
-/// in place by the step and the branch force's factor derived once (`budget` image: HYP
-/// 542.1 / 991, VC 642.4 / 1096, VE 694.8 / 1141;
+/// in place by the step, the branch force's factor derived once, the cycle tracker's boundary
+/// in registers, the diode's logarithm without libm's special cases, the inputs' range tests
+/// on their bits and the constant step's BDF2 weights (`budget` image: HYP 511.7 / 976,
+/// VC 610.9 / 1079, VE 664.6 / 1073;
 /// docs/benchmarks-history.md has the figures before) plus 3 % on the average and 5 % on the largest step,
 /// rounded up. They guard against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 559, 1041), ("VC", 662, 1151), ("VE", 716, 1199)];
+    [("HYP", 528, 1025), ("VC", 630, 1133), ("VE", 685, 1127)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
