@@ -194,9 +194,12 @@ impl<T: Real, const N: usize> Generator<T, N> {
         // the two steps), or after a jump in Q (the last step moved Q by more than half of
         // itself), BDF2's history would extrapolate what came before and overshoot (by 30 %
         // after a 0 → 4 kV → 0 battery pulse); restart with backward Euler.
+        // An unchanged step (a constant or linearly ramped battery, the usual case) is no kink:
+        // the test below is then 0 > (non-negative), decided by one comparison instead.
         let battery_step = battery - self.latest.battery_v;
-        let battery_kink = (battery_step - self.battery_step_prev).abs()
-            > T::from_f64(0.5) * (battery_step.abs() + self.battery_step_prev.abs());
+        let battery_kink = battery_step != self.battery_step_prev
+            && (battery_step - self.battery_step_prev).abs()
+                > T::from_f64(0.5) * (battery_step.abs() + self.battery_step_prev.abs());
         let restart =
             battery_kink || self.charge_step_prev.abs() > T::from_f64(0.5) * charge0.abs();
         let (history_weight, bh) = if restart {
