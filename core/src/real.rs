@@ -351,6 +351,7 @@ impl sealed::Shortcuts for f32 {
 /// c − b·x > b > 0 and a > 0, i.e. of a value ≥ b/a ≥ 2.5e-10 (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and
 /// of c/a only where c > a. Outside the range the result is finite or NaN, never a trap:
 /// +∞ gives 128·ln2, the bit arithmetic wraps instead of overflowing.
+#[cfg(not(feature = "micromath"))]
 #[inline]
 #[allow(clippy::excessive_precision)]
 fn ln_positive_f32(x: f32) -> f32 {

@@ -4,6 +4,7 @@
 use crate::real::sealed::Shortcuts;
 
 /// Bit-identical to libm's logf (error bound 0 ulp) at every `stride`-th positive normal f32.
+#[cfg(not(feature = "micromath"))]
 fn assert_identical_from(first: u32, last: u32, stride: usize) -> u32 {
     let mut checked = 0;
     for bits in (first..=last).step_by(stride) {
