@@ -9,12 +9,12 @@ use crate::records::{get, line_with, number};
 /// margins from the step's own stresses, the limit test on min(S1, S2), the output written
 /// in place by the step, the branch force's factor derived once, the cycle tracker's boundary
 /// in registers, the diode's logarithm without libm's special cases, the inputs' range tests
-/// on their bits and the constant step's BDF2 weights (`budget` image: HYP 511.7 / 976,
-/// VC 610.9 / 1079, VE 664.6 / 1073;
+/// on their bits, the constant step's BDF2 weights and its battery-kink test by one comparison
+/// (`budget` image: HYP 505.1 / 969, VC 603.4 / 1071, VE 657.1 / 1066;
 /// docs/benchmarks-history.md has the figures before) plus 3 % on the average and 5 % on the largest step,
 /// rounded up. They guard against regressions; lower them when the core gets faster.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
-    [("HYP", 528, 1025), ("VC", 630, 1133), ("VE", 685, 1127)];
+    [("HYP", 521, 1018), ("VC", 622, 1125), ("VE", 677, 1120)];
 
 /// The performance targets for an f32 step with its output, instructions on average
 /// (BENCHMARKS.md says how far they are). Printed, not asserted.
