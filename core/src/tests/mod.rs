@@ -3,8 +3,10 @@
 //! Tests across crates (physics against the reference solver, the MCU) live in the root
 //! package's tests/.
 
+mod bit_ranges;
 mod compensated;
 mod cycle;
 mod diode;
 mod exp_table;
+mod ln_positive;
 mod registry;
