@@ -341,8 +341,8 @@ impl sealed::Shortcuts for f32 {
 /// ln x for x positive and normal (2⁻¹²⁶ ≤ x < ∞): `libm::logf`'s algorithm (FreeBSD's
 /// e_logf.c: x = 2ᵏ·m with m in [√2/2, √2), ln m from s = (m−1)/(m+1) and a degree-8 odd
 /// polynomial in s) with the same operations in the same order, so bit-identical to it on that
-/// range (tested over it in `tests/ln_positive.rs`), but without its tests for zero, negatives,
-/// subnormals, ∞, NaN and 1.
+/// range (tested over it in `core/src/tests/ln_positive.rs`), but without its tests for zero,
+/// negatives, subnormals, ∞, NaN and 1.
 ///
 /// Why a copy of libm's function: on the Cortex-M4F `logf` is inlined into the diode's Newton
 /// iteration, and its four special-case branches cost ≈ 13 instructions of each iteration the
@@ -351,6 +351,17 @@ impl sealed::Shortcuts for f32 {
 /// c − b·x > b > 0 and a > 0, i.e. of a value ≥ b/a ≥ 2.5e-10 (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and
 /// of c/a only where c > a. Outside the range the result is finite or NaN, never a trap:
 /// +∞ gives 128·ln2, the bit arithmetic wraps instead of overflowing.
+// The algorithm and constants below are libm 0.2.16's `logf` (MIT OR Apache-2.0), from
+// FreeBSD's /usr/src/lib/msun/src/e_logf.c, whose notice is kept as it asks:
+// ====================================================
+// Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+//
+// Developed at SunPro, a Sun Microsystems, Inc. business.
+// Permission to use, copy, modify, and distribute this
+// software is freely granted, provided that this notice
+// is preserved.
+// ====================================================
+// Conversion to float by Ian Lance Taylor, Cygnus Support, ian@cygnus.com.
 #[cfg(not(feature = "micromath"))]
 #[inline]
 #[allow(clippy::excessive_precision)]
@@ -362,7 +373,8 @@ fn ln_positive_f32(x: f32) -> f32 {
     const LG2: f32 = 0.40000972152; // 0xccce13.0p-25
     const LG3: f32 = 0.28498786688; // 0x91e9ee.0p-25
     const LG4: f32 = 0.24279078841; // 0xf89e26.0p-26
-                                    // Reduce x into [√2/2, √2): the exponent k and the mantissa m = x·2⁻ᵏ.
+
+    // Reduce x into [√2/2, √2): the exponent k and the mantissa m = x·2⁻ᵏ.
     let ix = x.to_bits().wrapping_add(0x3f80_0000 - 0x3f35_04f3);
     let k = ((ix >> 23) as i32) - 0x7f;
     let m = f32::from_bits((ix & 0x007f_ffff) + 0x3f35_04f3);
