@@ -5,9 +5,9 @@ use std::path::Path;
 
 use crate::firmware::{build_firmware, image};
 
-/// Flash the model may take in the image, bytes: the measured 15 036 B (validation as one
+/// Flash the model may take in the image, bytes: the measured 14 988 B (validation as one
 /// check per registry row, which folds away for parameters known at build time) plus 3 %.
-const FLASH_BUDGET: usize = 15_487;
+const FLASH_BUDGET: usize = 15_438;
 
 /// The flash target for the model, bytes.
 const FLASH_TARGET: usize = 16 * 1024;
