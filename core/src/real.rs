@@ -19,14 +19,14 @@ pub(crate) mod sealed {
         fn ln2_64_split() -> (Self, Self);
     }
 
-    /// Shortcuts the step takes where it knows its argument's range: the natural logarithm of
-    /// an argument the caller guarantees positive and normal (the diode's Newton iteration,
-    /// `diode.rs`) without the library's tests for the other cases, and range tests on the raw
+    /// Shortcuts the step takes on its usual path: the natural logarithm with the library's
+    /// tests for zero, negatives, subnormals, ∞ and NaN behind one range test (the diode's
+    /// Newton iteration, `diode.rs`), and range tests on the raw
     /// bits (positive IEEE values order as their bits do), one integer comparison each instead
     /// of one or two floating-point ones.
     pub trait Shortcuts: Sized {
-        /// ln x for x positive and normal: bit-identical to the library's logarithm there;
-        /// outside that range finite or NaN garbage, never a panic (see `ln_positive_f32`).
+        /// ln x, bit-identical to the library's logarithm for every x; fastest for positive
+        /// normal x, the diode iteration's arguments (see `ln_positive_f32`).
         fn ln_positive(self) -> Self;
         /// `0 < self <= hi` for a finite `hi` > 0 (false for NaN).
         fn positive_at_most(self, hi: Self) -> bool;
@@ -338,19 +338,20 @@ impl sealed::Shortcuts for f32 {
     bit_range_tests!();
 }
 
-/// ln x for x positive and normal (2⁻¹²⁶ ≤ x < ∞): `libm::logf`'s algorithm (FreeBSD's
-/// e_logf.c: x = 2ᵏ·m with m in [√2/2, √2), ln m from s = (m−1)/(m+1) and a degree-8 odd
-/// polynomial in s) with the same operations in the same order, so bit-identical to it on that
-/// range (tested over it in `core/src/tests/ln_positive.rs`), but without its tests for zero,
-/// negatives, subnormals, ∞, NaN and 1.
+/// ln x, bit-identical to `libm::logf` for every f32 x. Positive normal arguments
+/// (2⁻¹²⁶ ≤ x < ∞) take `logf`'s algorithm (FreeBSD's e_logf.c: x = 2ᵏ·m with m in
+/// [√2/2, √2), ln m from s = (m−1)/(m+1) and a degree-8 odd polynomial in s) with the same
+/// operations in the same order, behind one unsigned comparison of the bits; everything else
+/// (zero, negatives, subnormals, ∞, NaN) goes to `libm::logf` itself, out of the usual path.
+/// `core/src/tests/ln_positive.rs` compares the two on a sample of every binade and on every
+/// value near the algorithm's seams.
 ///
 /// Why a copy of libm's function: on the Cortex-M4F `logf` is inlined into the diode's Newton
-/// iteration, and its four special-case branches cost ≈ 13 instructions of each iteration the
-/// conducting steps run (up to three per step: the largest single step of the VE model). The
-/// iteration guarantees the range: it takes the logarithm of (c − b·x)/a only where
-/// c − b·x > b > 0 and a > 0, i.e. of a value ≥ b/a ≥ 2.5e-10 (a ≤ 1e-5 A, b ≥ 2.5e-15 A), and
-/// of c/a only where c > a. Outside the range the result is finite or NaN, never a trap:
-/// +∞ gives 128·ln2, the bit arithmetic wraps instead of overflowing.
+/// iteration, and its special-case branches cost ≈ 13 instructions of each iteration the
+/// conducting steps run (up to three per step: the largest single step of the VE model); the
+/// one range test here costs two. The iteration's arguments, (c − b·x)/a with c − b·x > b and
+/// c/a with c > a, are positive normal for the paper's diodes, but the registry lets Is and
+/// the conductances range widely, so the other cases must stay exact too.
 // The algorithm and constants below are libm 0.2.16's `logf` (MIT OR Apache-2.0), from
 // FreeBSD's /usr/src/lib/msun/src/e_logf.c, whose notice is kept as it asks:
 // ====================================================
@@ -375,6 +376,10 @@ fn ln_positive_f32(x: f32) -> f32 {
     const LG4: f32 = 0.24279078841; // 0xf89e26.0p-26
 
     // Reduce x into [√2/2, √2): the exponent k and the mantissa m = x·2⁻ᵏ.
+    // Positive normal: the bits lie in [0x0080_0000, 0x7f7f_ffff].
+    if x.to_bits().wrapping_sub(0x0080_0000) >= 0x7f00_0000 {
+        return libm::logf(x);
+    }
     let ix = x.to_bits().wrapping_add(0x3f80_0000 - 0x3f35_04f3);
     let k = ((ix >> 23) as i32) - 0x7f;
     let m = f32::from_bits((ix & 0x007f_ffff) + 0x3f35_04f3);

@@ -1,6 +1,7 @@
 //! The f32 logarithm the diode's iteration uses (`real.rs`, `ln_positive`) against
-//! `libm::logf` over the range the iteration guarantees: positive normal arguments.
+//! `libm::logf`: its own algorithm on positive normal arguments, libm's for the rest.
 
+#[cfg(not(feature = "micromath"))]
 use crate::real::sealed::Shortcuts;
 
 /// Bit-identical to libm's logf (error bound 0 ulp) at every `stride`-th positive normal f32.
@@ -50,17 +51,26 @@ fn f32_ln_positive_is_libm_logf_at_every_value_near_its_seams() {
 
 #[test]
 #[cfg(not(feature = "micromath"))]
-fn f32_ln_positive_stays_finite_outside_its_range() {
-    // Outside the guaranteed range the value is unspecified but never ∞ from +∞ nor a trap.
-    assert!(f32::INFINITY.ln_positive().is_finite());
-    let _ = f32::NAN.ln_positive();
-    let _ = (-1.0_f32).ln_positive();
-    let _ = 0.0_f32.ln_positive();
-}
-
-#[test]
-fn f64_ln_positive_is_libm_log() {
-    for x in [2.5e-10_f64, 0.5, 1.0, 2.0, 1.0e12] {
-        assert_eq!(x.ln_positive().to_bits(), libm::log(x).to_bits());
+fn f32_ln_positive_is_libm_logf_outside_the_positive_normal_range() {
+    // Zero, negatives, subnormals, ∞ and NaN take libm's own path: the same bits (NaN as NaN).
+    let specials = [
+        0.0_f32,
+        -0.0,
+        -1.0,
+        f32::MIN,
+        f32::from_bits(1),
+        f32::from_bits(0x007f_ffff),
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+    ];
+    for x in specials {
+        assert_eq!(
+            x.ln_positive().to_bits(),
+            libm::logf(x).to_bits(),
+            "ln({x:e})"
+        );
     }
+    assert!(f32::NAN.ln_positive().is_nan());
+    // Every value near the smallest normal, on both sides of the range test.
+    assert_identical_from(0x007f_0000, 0x0081_0000, 1);
 }
