@@ -1,6 +1,7 @@
-//! `deg cycle`'s run for profilers: 200 periods of warm-up and one read as a window, at 1 kHz,
-//! the warm-up accounted or not (`Generator::run_unaccounted`), so that the two instruction
-//! counts give what the accounting costs a step.
+//! A run shaped like `deg cycle`'s, for profilers: 200 periods of warm-up and one read as a
+//! window, at 1 kHz, the warm-up accounted or not (`Generator::run_unaccounted`), so that the
+//! two instruction counts give what the accounting costs a step. (`deg cycle` itself accounts
+//! the last two periods of its warm-up as well, so that the window is bit-identical.)
 //! `cargo build --release -p deg-core --example profile_warm_up && valgrind --tool=callgrind target/release/examples/profile_warm_up [unaccounted] [f32] [hyp|vc|ve]`
 use deg_core::{Generator, InitialState, PaperDrive, Params, Real, StepInput};
 

@@ -152,7 +152,7 @@ pub struct CycleTracker<T> {
     /// (read on every new candidate minimum instead of the part's own emptiness).
     pending_used: bool,
     has_boundary: bool,
-    /// ½V0 and ½mV0 (½h is given with each step and kept per block).
+    /// ½V0 and ½mV0 (each step gives h; ½h is formed and kept per block).
     scales: EnergyScales<T>,
     /// The open cycle's two parts: `parts[open]` runs from the last boundary to the candidate
     /// minimum (the current part), `parts[open ^ 1]` after it (the pending part). A boundary

@@ -76,6 +76,8 @@ fn step_has_no_panic_path() {
     let flags = unaccounted_f32_branch(&mut b, &[i32; 4]);
     assert!(!flags.contains(Flags::INPUT_INVALID) && b.output_now().phi_c_v.is_finite());
     let flags = unaccounted_f64_hyp(&mut c, &[i64; 4]);
+    // One step before and four unaccounted, 1 ms each: the compensated time is 5 ms to within an
+    // ulp (8.7e-19 s); the bound only asks that every step advanced it (one missing is 1e-3 off).
     assert!(!flags.contains(Flags::CYCLE_CLOSED) && (c.time_s() - 5e-3).abs() < 1e-15);
     let flags = unaccounted_f64_branch(&mut d, &[i64; 4]);
     assert!(!flags.contains(Flags::INPUT_INVALID) && d.output_now().phi_c_v.is_finite());

@@ -3,16 +3,11 @@
 use crate::firmware::budget_run;
 use crate::records::{get, line_with, number};
 
-/// Instruction budgets per f32 step, (model, average, largest single step): the figures
-/// measured with rustc 1.95.0 and QEMU 10.0.2 on the step with the failure margins, the diode's
-/// start from its closed-form bounds, VE's carried arctangent, the single range tests, the
-/// margins from the step's own stresses, the limit test on min(S1, S2), the output written
-/// in place by the step, the branch force's factor derived once, the cycle tracker's boundary
-/// in registers, the diode's logarithm without libm's special cases, the inputs' range tests
-/// on their bits, the constant step's BDF2 weights and its battery-kink test by one comparison
-/// (`budget` image: HYP 505.1 / 969, VC 603.4 / 1071, VE 657.1 / 1066;
-/// docs/benchmarks-history.md has the figures before) plus 3 % on the average and 5 % on the largest step,
-/// rounded up. They guard against regressions; lower them when the core gets faster.
+/// Instruction budgets per f32 step, (model, average, largest single step): the figures last
+/// measured (rustc 1.95.0, QEMU 10.0.2; `budget` image: HYP 505.1 / 969, VC 603.4 / 1071,
+/// VE 657.1 / 1066, BENCHMARKS.md) plus 3 % on the average and 5 % on the largest step, rounded
+/// up. The counts are exact, so the margin is for the toolchain, not for noise; they guard
+/// against regressions: lower them when the core gets faster, never raise them to pass.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
     [("HYP", 521, 1018), ("VC", 622, 1125), ("VE", 677, 1120)];
 

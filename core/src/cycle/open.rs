@@ -97,7 +97,8 @@ impl<T: Real> CycleTracker<T> {
         if part.is_empty() {
             return;
         }
-        // Once a run: the out-of-line total rather than a second inlined fold (flash).
+        // Rare (once a run, or once after a restart): the out-of-line total rather than a
+        // second inlined fold (flash).
         part.energies = part.total();
         let energies = part.energies.value();
         let part = &self.parts[self.open & 1];

@@ -129,8 +129,8 @@ impl<T: Real, const N: usize> Generator<T, N> {
         (extremes, flags)
     }
 
-    /// The state flags of a step's end (`min_stress` = min(S1, S2)): CONDUCTING (φD > 0) and FIELD_HIGH (|E| above the
-    /// threshold), which the paper's runs raise on many steps, directly; the failure modes
+    /// The state flags of a step's end (`min_stress` = min(S1, S2)): CONDUCTING (φD > 0) and
+    /// FIELD_HIGH (|E| above the threshold), which the paper's runs raise on many steps, directly; the failure modes
     /// (WRINKLING = TENSION_LOST, BREAKDOWN, UNSTABLE, RUPTURE) by one chain of comparisons
     /// that is true inside every limit, and by [`Generator::limit_flags`] out of line only
     /// where it is not (the same comparisons, so a flag still fires on the step that crosses).

@@ -53,13 +53,16 @@ impl<T: Real, const N: usize> Generator<T, N> {
     /// let params = Params::<f64, 1>::paper_ve();
     /// let mut warm = Generator::new(params, InitialState::relaxed(2.5)).unwrap();
     /// let mut full = warm.clone();
-    /// let inputs: Vec<_> = (0..4_000).map(|_| drive.next_input()).collect();
-    /// // Three periods unaccounted, the fourth read as a window: as in a fully accounted run.
-    /// warm.run_unaccounted(inputs[..3_000].iter().copied(), |_, _| {});
-    /// full.run(inputs[..3_000].iter().copied(), |_, _| {});
-    /// full.reset_window();
-    /// warm.run(inputs[3_000..].iter().copied(), |_, _| {});
-    /// full.run(inputs[3_000..].iter().copied(), |_, _| {});
+    /// let inputs: Vec<_> = (0..5_000).map(|_| drive.next_input()).collect();
+    /// // Two periods unaccounted, then two accounted so that the restarted cycle detector sees
+    /// // a fall and a rise of the stretch; from there a window reads as in a fully accounted run.
+    /// warm.run_unaccounted(inputs[..2_000].iter().copied(), |_, _| {});
+    /// full.run(inputs[..2_000].iter().copied(), |_, _| {});
+    /// for model in [&mut warm, &mut full] {
+    ///     model.run(inputs[2_000..4_000].iter().copied(), |_, _| {});
+    ///     model.reset_window();
+    ///     model.run(inputs[4_000..].iter().copied(), |_, _| {});
+    /// }
     /// assert_eq!(warm.output_now(), full.output_now());
     /// assert_eq!(warm.window(), full.window());
     /// ```

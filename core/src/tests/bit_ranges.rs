@@ -54,3 +54,34 @@ macro_rules! check_precision {
 
 check_precision!(f32_bit_range_tests_match_the_comparisons, f32, u32, 1 << 31);
 check_precision!(f64_bit_range_tests_match_the_comparisons, f64, u64, 1 << 63);
+
+/// The step's bit tests assume what the registry's ranges must keep true: every limit they
+/// compare with is positive and finite, and no accepted λ_min exceeds an accepted λ_max.
+#[test]
+fn the_registry_keeps_the_limits_the_bit_tests_assume() {
+    use crate::registry::Bound;
+    use crate::ParamField;
+    let ends = |field: ParamField| {
+        let range = field.range().expect("a real field");
+        let (Bound::Inclusive(lo) | Bound::Exclusive(lo)) = range.lo else {
+            panic!("{field:?}: no lower end")
+        };
+        let (Bound::Inclusive(hi) | Bound::Exclusive(hi)) = range.hi else {
+            panic!("{field:?}: no upper end")
+        };
+        (lo, hi)
+    };
+    for field in [
+        ParamField::StretchMin,
+        ParamField::StretchMax,
+        ParamField::BatteryMax,
+        ParamField::DtMax,
+    ] {
+        let (lo, hi) = ends(field);
+        assert!(
+            lo > 0.0 && hi.is_finite() && lo <= hi,
+            "{field:?}: [{lo}, {hi}]"
+        );
+    }
+    assert!(ends(ParamField::StretchMin).1 <= ends(ParamField::StretchMax).0);
+}
