@@ -5,7 +5,7 @@ use crate::records::{get, line_with, number};
 
 /// Instruction budgets per f32 step, (model, average, largest single step): the figures last
 /// measured (rustc 1.95.0, QEMU 10.0.2; `budget` image: HYP 505.1 / 969, VC 603.4 / 1071,
-/// VE 657.1 / 1066, BENCHMARKS.md) plus 3 % on the average and 5 % on the largest step, rounded
+/// VE 657.1 / 1066, before the logarithm's range test added ≈ 1; BENCHMARKS.md) plus 3 % on the average and 5 % on the largest step, rounded
 /// up. The counts are exact, so the margin is for the toolchain, not for noise; they guard
 /// against regressions: lower them when the core gets faster, never raise them to pass.
 const INSTRUCTION_BUDGETS: [(&str, u32, u32); 3] =
