@@ -112,12 +112,9 @@ impl<T: Real> StepExtremes<T> {
     /// The worse of each: the smaller stress, the larger field and ratios.
     #[inline(always)]
     pub(super) fn worst(&self, o: &Self) -> Self {
-        StepExtremes {
-            min_stress_pa: self.min_stress_pa.min(o.min_stress_pa),
-            field_v_per_m: self.field_v_per_m.max(o.field_v_per_m),
-            field_ratio: self.field_ratio.max(o.field_ratio),
-            instability: self.instability.max(o.instability),
-        }
+        let mut worst = *self;
+        worst.absorb(o);
+        worst
     }
 }
 

@@ -57,11 +57,7 @@ impl<T: Real> Partial<T> {
         if self.block_len >= BLOCK {
             self.flush();
         }
-        let w = &mut self.worst;
-        lower_to(&mut w.min_stress_pa, x.min_stress_pa);
-        raise_to(&mut w.field_v_per_m, x.field_v_per_m);
-        raise_to(&mut w.field_ratio, x.field_ratio);
-        raise_to(&mut w.instability, x.instability);
+        self.worst.absorb(x);
         lower_to(&mut self.stretch_min, stretch);
         raise_to(&mut self.stretch_max, stretch);
     }
@@ -110,6 +106,19 @@ impl<T: Real> Partial<T> {
         self.worst = self.worst.worst(&o.worst);
         self.stretch_min = self.stretch_min.min(o.stretch_min);
         self.stretch_max = self.stretch_max.max(o.stretch_max);
+    }
+}
+
+impl<T: Real> StepExtremes<T> {
+    /// Makes each extreme the worse of its own and `o`'s (the smaller stress, the larger field
+    /// and ratios, by [`Real::min`]/[`Real::max`]'s rule), storing only what changes: the one
+    /// rule for a step joining its part and for parts merging.
+    #[inline(always)]
+    pub(super) fn absorb(&mut self, o: &Self) {
+        lower_to(&mut self.min_stress_pa, o.min_stress_pa);
+        raise_to(&mut self.field_v_per_m, o.field_v_per_m);
+        raise_to(&mut self.field_ratio, o.field_ratio);
+        raise_to(&mut self.instability, o.instability);
     }
 }
 
